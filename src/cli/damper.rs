@@ -1,0 +1,188 @@
+//! `mrarm damper`: a sinusoidal stroke test of one damper.
+
+use super::files::{load_scenario, write_file};
+use super::table::{format_table, num};
+use crate::sim::damper::{Damper, DamperKind};
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::scenario::validate::validate_damper;
+use crate::sim::scenario::{DamperConfig, DamperModel};
+use crate::sim::stroke::{stroke_test, StrokePoint, StrokeTest};
+use clap::Args;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Arguments of `mrarm damper`.
+#[derive(Args, Debug)]
+pub struct DamperArgs {
+    /// Damper model: bingham, bouc-wen, maxwell, viscous, none (default: the scenario's, else bouc-wen).
+    #[arg(long)]
+    pub model: Option<String>,
+    /// Coil current [A] (default 0).
+    #[arg(long, conflicts_with = "voltage")]
+    pub current: Option<f64>,
+    /// Command voltage [V] (bouc-wen only; converted with the damper's driver gain).
+    #[arg(long)]
+    pub voltage: Option<f64>,
+    /// Stroke amplitude [m].
+    #[arg(long, default_value_t = 0.015)]
+    pub amplitude: f64,
+    /// Stroke frequency [Hz].
+    #[arg(long, default_value_t = 2.5)]
+    pub frequency: f64,
+    /// Number of cycles.
+    #[arg(long, default_value_t = 3)]
+    pub cycles: u32,
+    /// Take the damper's parameters from this scenario (file or preset name).
+    #[arg(long)]
+    pub scenario: Option<String>,
+    /// Which damper of the scenario: 1 (at A) or 2 (at B).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=2))]
+    pub damper: u8,
+    /// Write the loop here (CSV columns t,x,v,F).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+fn parse_model(name: &str) -> SimResult<DamperModel> {
+    let v = toml::Value::String(name.to_string());
+    serde::Deserialize::deserialize(v).map_err(|_| {
+        SimError::invalid(
+            "--model",
+            format!("\"{name}\""),
+            "one of bingham, bouc-wen, maxwell, viscous, none",
+        )
+    })
+}
+
+fn positive(key: &str, v: f64, hi: f64, unit: &str) -> SimResult<()> {
+    if v.is_finite() && v > 0.0 && v <= hi {
+        Ok(())
+    } else {
+        Err(SimError::invalid(
+            key,
+            v,
+            format!("0 < value <= {hi} {unit}"),
+        ))
+    }
+}
+
+/// Runs the stroke test.
+pub fn run(a: &DamperArgs) -> SimResult<()> {
+    let mut cfg: DamperConfig = match &a.scenario {
+        Some(s) => {
+            let (scenario, _) = load_scenario(s, &[])?;
+            if a.damper == 1 {
+                scenario.damper1
+            } else {
+                scenario.damper2
+            }
+        }
+        None => DamperConfig {
+            model: DamperModel::BoucWen,
+            ..DamperConfig::default()
+        },
+    };
+    if let Some(m) = &a.model {
+        cfg.model = parse_model(m)?;
+    }
+    validate_damper("damper", &cfg)?;
+    positive("--amplitude", a.amplitude, 1.0, "m")?;
+    positive("--frequency", a.frequency, 1000.0, "Hz")?;
+    if a.cycles == 0 || a.cycles > 10_000 {
+        return Err(SimError::invalid(
+            "--cycles",
+            a.cycles,
+            "1 <= value <= 10000",
+        ));
+    }
+    let damper = Damper::from_config(&cfg);
+    let current = match (a.current, a.voltage, &damper.kind) {
+        (_, Some(v), DamperKind::BoucWen(bw)) => {
+            if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
+                return Err(SimError::invalid("--voltage", v, "0 <= value <= 100 V"));
+            }
+            if bw.driver_gain <= 0.0 {
+                return Err(SimError::invalid(
+                    "damper.driver_gain",
+                    bw.driver_gain,
+                    "> 0 to convert --voltage",
+                ));
+            }
+            v / bw.driver_gain
+        }
+        (_, Some(v), _) => {
+            return Err(SimError::invalid(
+                "--voltage",
+                v,
+                "only with --model bouc-wen; use --current for the others",
+            ))
+        }
+        (Some(i), None, _) => {
+            if !(i.is_finite() && (0.0..=100.0).contains(&i)) {
+                return Err(SimError::invalid("--current", i, "0 <= value <= 100 A"));
+            }
+            i
+        }
+        (None, None, _) => 0.0,
+    };
+    let test = StrokeTest {
+        amplitude: a.amplitude,
+        frequency: a.frequency,
+        cycles: a.cycles,
+        current,
+        points_per_cycle: 400,
+    };
+    let points = stroke_test(&damper, &test);
+    match &a.out {
+        Some(path) => write_file(path, &loop_csv(&points)),
+        None => {
+            print!("{}", loop_table(&cfg, &test, &points));
+            Ok(())
+        }
+    }
+}
+
+/// CSV text `t,x,v,F` of a loop.
+pub fn loop_csv(points: &[StrokePoint]) -> String {
+    let mut s = String::from("t,x,v,F\n");
+    for p in points {
+        let _ = writeln!(s, "{},{},{},{}", p.t, p.x, p.v, p.f);
+    }
+    s
+}
+
+/// A table of the last cycle's characteristics.
+fn loop_table(cfg: &DamperConfig, t: &StrokeTest, points: &[StrokePoint]) -> String {
+    let per = t.points_per_cycle as usize;
+    let last = &points[points.len() - 1 - per..];
+    let fmax = last.iter().map(|p| p.f).fold(f64::MIN, f64::max);
+    let fmin = last.iter().map(|p| p.f).fold(f64::MAX, f64::min);
+    let work = last[last.len() - 1].work - last[0].work;
+    let w = std::f64::consts::TAU * t.frequency;
+    let c_eq = work / (std::f64::consts::PI * w * t.amplitude * t.amplitude);
+    let model = serde_json::to_value(cfg.model)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default();
+    let rows = vec![
+        ("model".to_string(), model, String::new()),
+        ("current".into(), num(t.current), "A".into()),
+        (
+            "stroke".into(),
+            format!("{} at {}", num(t.amplitude), num(t.frequency)),
+            "m at Hz".into(),
+        ),
+        (
+            "force range".into(),
+            format!("{} .. {}", num(fmin), num(fmax)),
+            "N (last cycle)".into(),
+        ),
+        ("energy per cycle".into(), num(work), "J (absorbed)".into()),
+        (
+            "equivalent damping".into(),
+            num(c_eq),
+            "N s/m (same energy per cycle)".into(),
+        ),
+    ];
+    format_table("stroke test (write the loop with --out loop.csv)", &rows)
+}

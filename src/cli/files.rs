@@ -1,0 +1,75 @@
+//! Loading scenarios from files or presets, and writing outputs.
+
+use crate::presets;
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::{Model, Scenario};
+use std::path::{Path, PathBuf};
+
+/// Where a scenario came from: its relative paths resolve against it.
+pub enum Origin {
+    /// A file in this directory.
+    Dir(PathBuf),
+    /// An embedded preset.
+    Embedded,
+}
+
+impl Origin {
+    /// Reads a data file named inside the scenario.
+    pub fn read(&self, path: &str) -> SimResult<String> {
+        match self {
+            Origin::Embedded => presets::read_data(path),
+            Origin::Dir(dir) => {
+                let full = dir.join(path);
+                std::fs::read_to_string(&full).map_err(|e| SimError::Data {
+                    file: full.display().to_string(),
+                    line: None,
+                    message: format!("cannot read: {e}"),
+                })
+            }
+        }
+    }
+}
+
+/// Loads a scenario by path, or by preset name when no such file exists, with overrides.
+pub fn load_scenario(arg: &str, overrides: &[String]) -> SimResult<(Scenario, Origin)> {
+    let path = Path::new(arg);
+    if path.is_file() {
+        let text = std::fs::read_to_string(path).map_err(|e| SimError::Parse {
+            file: arg.to_string(),
+            message: format!("cannot read: {e}"),
+        })?;
+        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let s = Scenario::from_toml_with_overrides(&text, arg, overrides)?;
+        return Ok((s, Origin::Dir(dir)));
+    }
+    if let Some(p) = presets::find(arg) {
+        let s =
+            Scenario::from_toml_with_overrides(p.text, &format!("preset {}", p.name), overrides)?;
+        return Ok((s, Origin::Embedded));
+    }
+    Err(SimError::Parse {
+        file: arg.to_string(),
+        message: format!(
+            "no such file, and no preset of that name (presets: {})",
+            presets::PRESETS
+                .iter()
+                .map(|p| p.name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    })
+}
+
+/// Loads a scenario and builds its model.
+pub fn load_model(arg: &str, overrides: &[String]) -> SimResult<Model> {
+    let (s, origin) = load_scenario(arg, overrides)?;
+    Model::build(&s, &|p| origin.read(p))
+}
+
+/// Writes text to a file, naming it on failure.
+pub fn write_file(path: &Path, text: &str) -> SimResult<()> {
+    std::fs::write(path, text).map_err(|e| SimError::Io {
+        file: path.display().to_string(),
+        message: e.to_string(),
+    })
+}

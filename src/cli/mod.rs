@@ -1,0 +1,51 @@
+//! The `mrarm` command line: batch runs, damper characterisation, preset listing.
+
+mod damper;
+mod files;
+mod presets;
+mod simulate;
+pub mod table;
+
+use clap::{Parser, Subcommand};
+
+/// Simulator of a tracked robot with a compliant two-link arm and controllable MR dampers.
+#[derive(Parser, Debug)]
+#[command(name = "mrarm", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do; without a subcommand mrarm prints this help.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Run a scenario (a TOML file or a preset name) and write its time series and summary.
+    Simulate(simulate::SimulateArgs),
+    /// Sinusoidal stroke test of one damper, as on a damper test rig (CSV columns t,x,v,F).
+    Damper(damper::DamperArgs),
+    /// List the presets.
+    Presets,
+}
+
+/// Runs the command line; returns the process exit code.
+pub fn main_with(cli: Cli) -> i32 {
+    let result = match cli.command {
+        Some(Command::Simulate(a)) => simulate::run(&a),
+        Some(Command::Damper(a)) => damper::run(&a),
+        Some(Command::Presets) => presets::run(),
+        None => {
+            use clap::CommandFactory;
+            let _ = Cli::command().print_help();
+            println!();
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: {e}");
+            2
+        }
+    }
+}

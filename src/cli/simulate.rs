@@ -1,0 +1,142 @@
+//! `mrarm simulate`.
+
+use super::files::{load_model, write_file};
+use super::table::{format_table, num};
+use crate::sim::error::SimResult;
+use crate::sim::metrics::Summary;
+use crate::sim::outputs::Sample;
+use crate::sim::run as sim_run;
+use clap::Args;
+use std::fmt::Write as _;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+/// Arguments of `mrarm simulate`.
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    /// Scenario TOML file, or a preset name (see `mrarm presets`).
+    pub scenario: String,
+    /// Write the time series here (CSV, columns of MODEL.md section 12).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Write the summary metrics here (JSON).
+    #[arg(long)]
+    pub summary: Option<PathBuf>,
+    /// Override a scenario key, e.g. `--set terrain.height=0.08 --set damper1.model=bingham`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// Runs the scenario and writes what was asked for.
+pub fn run(a: &SimulateArgs) -> SimResult<()> {
+    let model = load_model(&a.scenario, &a.set)?;
+    let stations = model.chassis.stations.len();
+    let show_progress = std::io::stderr().is_terminal() && model.scenario.sim.duration >= 60.0;
+    let result = sim_run::run(model, a.out.is_some(), &mut |f| {
+        if show_progress {
+            eprint!("\rsimulating: {:3.0} %", f * 100.0);
+            if f >= 1.0 {
+                eprintln!();
+            }
+        }
+    })?;
+    if let Some(path) = &a.out {
+        write_file(path, &csv_text(&result.samples, stations))?;
+    }
+    if let Some(path) = &a.summary {
+        let json = serde_json::to_string_pretty(&result.summary).unwrap_or_default();
+        write_file(path, &(json + "\n"))?;
+    }
+    if a.out.is_none() && a.summary.is_none() {
+        print!("{}", summary_table(&result.summary));
+    }
+    Ok(())
+}
+
+/// The CSV text of a run: a header, then one row per sample.
+pub fn csv_text(samples: &[Sample], stations: usize) -> String {
+    let mut s = Sample::columns(stations).join(",");
+    s.push('\n');
+    for x in samples {
+        let values = x.values();
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                s.push(',');
+            }
+            let _ = write!(s, "{v}");
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// The summary as a readable table.
+pub fn summary_table(s: &Summary) -> String {
+    let mm = |v: f64| num(v * 1000.0);
+    let mut rows = vec![
+        (
+            "rms |dC|".to_string(),
+            mm(s.rms_d_c),
+            "mm  (end-effector deviation, hull frame)".to_string(),
+        ),
+        ("peak |dC|".into(), mm(s.peak_d_c), "mm".into()),
+        ("rms dC_z".into(), mm(s.rms_d_c_z), "mm".into()),
+        ("peak |dC_z|".into(), mm(s.peak_d_c_z), "mm".into()),
+        ("rms |dB|".into(), mm(s.rms_d_b), "mm".into()),
+        ("peak |dB|".into(), mm(s.peak_d_b), "mm".into()),
+        (
+            "settling time C".into(),
+            num(s.settling_time_c),
+            "s  (last exit from the band)".into(),
+        ),
+    ];
+    match s.f_zef {
+        Some(f) => rows.push((
+            "F_zef".into(),
+            num(f),
+            "N  (track load fluctuation, eq. 1)".into(),
+        )),
+        None => rows.push((
+            "F_zef".into(),
+            "-".into(),
+            "(prescribed motion: no chassis loads)".into(),
+        )),
+    }
+    rows.extend([
+        (
+            "F_z,ref".to_string(),
+            num(s.f_z_ref),
+            "N  (static track load)".to_string(),
+        ),
+        (
+            "peak R1 / R2".into(),
+            format!("{} / {}", num(s.peak_r1), num(s.peak_r2)),
+            "N".into(),
+        ),
+        (
+            "energy 1 / 2".into(),
+            format!("{} / {}", num(s.energy_1), num(s.energy_2)),
+            "J  (absorbed)".into(),
+        ),
+        (
+            "coil power".into(),
+            num(s.coil_power),
+            "W  (mean, both coils)".into(),
+        ),
+        (
+            "T1 / T2 at end".into(),
+            format!(
+                "{} / {}",
+                num(s.temperature_end[0]),
+                num(s.temperature_end[1])
+            ),
+            "degC".into(),
+        ),
+        (
+            "samples".into(),
+            s.samples.to_string(),
+            format!("over {} s, dt = {} s", num(s.duration), num(s.dt)),
+        ),
+    ]);
+    format_table(&format!("{}", s.name), &rows)
+}

@@ -1,0 +1,26 @@
+//! Plain aligned tables for the terminal.
+
+/// Formats rows of `(label, value, unit)` as an aligned table.
+pub fn format_table(title: &str, rows: &[(String, String, String)]) -> String {
+    let w0 = rows.iter().map(|r| r.0.len()).max().unwrap_or(0);
+    let w1 = rows.iter().map(|r| r.1.len()).max().unwrap_or(0);
+    let mut out = format!("{title}\n");
+    for (a, b, c) in rows {
+        out.push_str(&format!("  {a:<w0$}  {b:>w1$}  {c}\n"));
+    }
+    out
+}
+
+/// A number with a sensible number of significant digits.
+pub fn num(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.abs() >= 1e5 || v.abs() < 1e-3 {
+        format!("{v:.4e}")
+    } else {
+        format!("{:.5}", v)
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string()
+    }
+}

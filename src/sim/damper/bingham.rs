@@ -1,0 +1,130 @@
+//! MR damper in valve mode with an annular gap: Bingham plastic pressure drop with the Yang
+//! coefficient (paper eq. 17-19, MODEL.md section 6.1).
+//!
+//! `dP = 12 eta Q Lg / (w h^3) + c tau_y(H) Lg / h`, `Q = A_p v`, `w = pi (r1 + r2)`,
+//! `c = 2.07 + 12 Q eta / (12 Q eta + 0.8 w h^2 tau_y)` (Yang et al. 2002), so that
+//! `R = A_p dP sign(v) + F_seal sign(v)`. The sign is regularised as `tanh(v / v_s)`.
+
+use super::fluid::Fluid;
+use crate::sim::scenario::DamperConfig;
+
+/// Geometry, fluid and coil of one MR damper.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bingham {
+    /// Effective piston area `A_p = pi (r1^2 - r_rod^2)` [m^2].
+    pub area: f64,
+    /// Mean gap circumference `w = pi (r1 + r2)` [m].
+    pub width: f64,
+    /// Gap `h` [m].
+    pub gap: f64,
+    /// Active pole length `Lg` [m].
+    pub pole_length: f64,
+    /// Coil turns [-].
+    pub turns: f64,
+    /// Field cap [A/m].
+    pub field_max: f64,
+    /// The fluid.
+    pub fluid: Fluid,
+    /// Seal friction [N].
+    pub seal_friction: f64,
+    /// Regularisation velocity `v_s` [m/s].
+    pub smooth_velocity: f64,
+    /// Field response time constant [s]; 0 means instantaneous.
+    pub response_time: f64,
+}
+
+impl Bingham {
+    /// Builds the damper from its scenario table (validated beforehand).
+    pub fn from_config(d: &DamperConfig) -> Bingham {
+        let r1 = d.piston_radius;
+        let r2 = r1 + d.gap;
+        Bingham {
+            area: std::f64::consts::PI * (r1 * r1 - d.rod_radius * d.rod_radius),
+            width: std::f64::consts::PI * (r1 + r2),
+            gap: d.gap,
+            pole_length: d.pole_length,
+            turns: d.turns,
+            field_max: d.field_max,
+            fluid: Fluid::by_name(&d.fluid)
+                .unwrap_or_else(|| Fluid::by_name("MRF-132DG").expect("default fluid")),
+            seal_friction: d.seal_friction,
+            smooth_velocity: d.smooth_velocity,
+            response_time: d.response_time,
+        }
+    }
+
+    /// Gap field `H = N I / (2 h)`, capped at `field_max` [A/m], for coil current `i` [A].
+    pub fn field(&self, i: f64) -> f64 {
+        (self.turns * i.abs() / (2.0 * self.gap)).min(self.field_max)
+    }
+
+    /// Off-state viscous coefficient `12 eta A_p^2 Lg / (w h^3)` [N s/m] at viscosity `eta` [Pa s].
+    pub fn viscous_coefficient(&self, eta: f64) -> f64 {
+        12.0 * eta * self.area * self.area * self.pole_length / (self.width * self.gap.powi(3))
+    }
+
+    /// Yang's coefficient `c` [-] for flow `q` [m^3/s], viscosity `eta` [Pa s], yield stress `tau` [Pa].
+    pub fn yang_coefficient(&self, q: f64, eta: f64, tau: f64) -> f64 {
+        let viscous = 12.0 * q.abs() * eta;
+        let plastic = 0.8 * self.width * self.gap * self.gap * tau;
+        if viscous + plastic <= 0.0 {
+            return 2.07;
+        }
+        2.07 + viscous / (viscous + plastic)
+    }
+
+    /// Yield (plastic) force `A_p c tau Lg / h` [N] at piston speed `v` [m/s].
+    pub fn yield_force(&self, v: f64, eta: f64, tau: f64) -> f64 {
+        if tau <= 0.0 {
+            return 0.0;
+        }
+        let q = self.area * v;
+        self.area * self.yang_coefficient(q, eta, tau) * tau * self.pole_length / self.gap
+    }
+
+    /// Damper force `R` [N] (> 0 resists extension) at rod speed `v` [m/s], coil current `i` [A]
+    /// and viscosity `eta` [Pa s], with the regularised sign.
+    pub fn force(&self, v: f64, i: f64, eta: f64) -> f64 {
+        let tau = self.fluid.yield_stress(self.field(i));
+        let plastic = self.yield_force(v, eta, tau) + self.seal_friction;
+        self.viscous_coefficient(eta) * v + plastic * (v / self.smooth_velocity).tanh()
+    }
+
+    /// The same characteristic with the exact sign: the inner damper of the Maxwell model.
+    pub fn force_exact(&self, v: f64, i: f64, eta: f64) -> f64 {
+        if v == 0.0 {
+            return 0.0;
+        }
+        let tau = self.fluid.yield_stress(self.field(i));
+        let plastic = self.yield_force(v, eta, tau) + self.seal_friction;
+        self.viscous_coefficient(eta) * v + plastic * v.signum()
+    }
+
+    /// Inverse of [`Bingham::force_exact`]: the rod speed [m/s] at which the damper carries force
+    /// `f` [N]; zero inside the yield band (paper eq. 8, `Phi`).
+    ///
+    /// For `f > F_yield(0)` the characteristic `a v + Y (2.07 + k v / (k v + m)) + F_seal = f`
+    /// (`a` viscous coefficient, `Y = A_p Lg tau / h`, `k = 12 A_p eta`, `m = 0.8 w h^2 tau`) is the
+    /// quadratic `a k v^2 + (a m + Y k - F' k) v - F' m = 0` with `F' = f - F_seal - 2.07 Y`.
+    pub fn inverse(&self, f: f64, i: f64, eta: f64) -> f64 {
+        let tau = self.fluid.yield_stress(self.field(i));
+        let a = self.viscous_coefficient(eta);
+        let y = self.area * self.pole_length * tau / self.gap;
+        let fp = f.abs() - self.seal_friction - 2.07 * y;
+        if fp <= 0.0 {
+            return 0.0;
+        }
+        let k = 12.0 * self.area * eta;
+        let m = 0.8 * self.width * self.gap * self.gap * tau;
+        let qa = a * k;
+        let qb = a * m + y * k - fp * k;
+        let qc = -fp * m;
+        let disc = (qb * qb - 4.0 * qa * qc).max(0.0).sqrt();
+        let v = if qb > 0.0 {
+            -2.0 * qc / (qb + disc)
+        } else {
+            (-qb + disc) / (2.0 * qa)
+        };
+        v * f.signum()
+    }
+}

@@ -1,0 +1,118 @@
+//! Modified Bouc-Wen model of Spencer, Dyke, Sain & Carlson (1997), "Phenomenological model for
+//! magnetorheological dampers", J. Eng. Mech. 123(3), eq. 10-15, in SI units.
+//!
+//! `F = c1 y' + k1 (x - x0)`, `y' = (alpha z + c0 x' + k0 (x - y)) / (c0 + c1)`,
+//! `z' = -gamma |x' - y'| z |z|^(n-1) - beta (x' - y') |z|^n + A (x' - y')`,
+//! `alpha = alpha_a + alpha_b u`, `c1 = c1a + c1b u`, `c0 = c0a + c0b u`, `u' = -eta (u - v_cmd)`.
+
+use crate::sim::scenario::DamperConfig;
+
+/// Parameters of the modified Bouc-Wen model, SI.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoucWen {
+    /// `c0a` [N s/m].
+    pub c0a: f64,
+    /// `c0b` [N s/(m V)].
+    pub c0b: f64,
+    /// `k0` [N/m].
+    pub k0: f64,
+    /// `c1a` [N s/m].
+    pub c1a: f64,
+    /// `c1b` [N s/(m V)].
+    pub c1b: f64,
+    /// `k1` [N/m].
+    pub k1: f64,
+    /// `x0` [m].
+    pub x0: f64,
+    /// `alpha_a` [N/m].
+    pub alpha_a: f64,
+    /// `alpha_b` [N/(m V)].
+    pub alpha_b: f64,
+    /// `gamma` [1/m^2].
+    pub gamma: f64,
+    /// `beta` [1/m^2].
+    pub beta: f64,
+    /// `A` [-].
+    pub a: f64,
+    /// `n` [-].
+    pub n: f64,
+    /// Voltage filter rate [1/s].
+    pub eta: f64,
+    /// Force scale [-].
+    pub scale: f64,
+    /// Driver gain [V/A].
+    pub driver_gain: f64,
+}
+
+/// Rates of the Bouc-Wen internal states.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoucWenRates {
+    /// Force [N] (> 0 resists extension).
+    pub force: f64,
+    /// `u'` [V/s].
+    pub du: f64,
+    /// `z'` [m/s].
+    pub dz: f64,
+    /// `y'` [m/s].
+    pub dy: f64,
+}
+
+impl BoucWen {
+    /// From a scenario damper table.
+    pub fn from_config(d: &DamperConfig) -> BoucWen {
+        BoucWen {
+            c0a: d.c0a,
+            c0b: d.c0b,
+            k0: d.k0,
+            c1a: d.c1a,
+            c1b: d.c1b,
+            k1: d.k1,
+            x0: d.x0,
+            alpha_a: d.alpha_a,
+            alpha_b: d.alpha_b,
+            gamma: d.gamma,
+            beta: d.beta,
+            a: d.a,
+            n: d.n,
+            eta: d.eta,
+            scale: d.force_scale,
+            driver_gain: d.driver_gain,
+        }
+    }
+
+    /// Spencer's published prototype.
+    pub fn spencer_1997() -> BoucWen {
+        BoucWen::from_config(&DamperConfig::default())
+    }
+
+    /// Force and state rates at stroke `x` [m], rod speed `v` [m/s], filtered voltage `u` [V],
+    /// evolutionary variable `z` [m], internal displacement `y` [m], commanded voltage `v_cmd` [V].
+    pub fn rates(&self, x: f64, v: f64, u: f64, z: f64, y: f64, v_cmd: f64) -> BoucWenRates {
+        let u_eff = u.max(0.0);
+        let alpha = self.alpha_a + self.alpha_b * u_eff;
+        let c1 = self.c1a + self.c1b * u_eff;
+        let c0 = self.c0a + self.c0b * u_eff;
+        let dy = (alpha * z + c0 * v + self.k0 * (x - y)) / (c0 + c1);
+        let rel = v - dy;
+        let az = z.abs();
+        // |z|^(n-1) and |z|^n without powf for the common n = 2.
+        let (zn1, zn) = if self.n == 2.0 {
+            (az, az * az)
+        } else {
+            (az.powf(self.n - 1.0), az.powf(self.n))
+        };
+        let dz = -self.gamma * rel.abs() * z * zn1 - self.beta * rel * zn + self.a * rel;
+        let force = self.scale * (c1 * dy + self.k1 * (x - self.x0));
+        BoucWenRates {
+            force,
+            du: -self.eta * (u - v_cmd),
+            dz,
+            dy,
+        }
+    }
+
+    /// Force at rest at `x = 0` with settled internal states: `-k1 x0` scaled [N].
+    pub fn rest_force(&self) -> f64 {
+        -self.scale * self.k1 * self.x0
+    }
+}

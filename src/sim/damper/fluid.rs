@@ -1,0 +1,70 @@
+//! MR fluids: yield stress versus field, viscosity (paper Fig. 8; MODEL.md section 6.1).
+
+/// A named magnetorheological fluid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fluid {
+    /// Name as used in scenario files.
+    pub name: &'static str,
+    /// Iron volume fraction `phi` [-].
+    pub volume_fraction: f64,
+    /// Carrier-plus-particles plastic viscosity at 40 degC [Pa s].
+    pub viscosity_40: f64,
+    /// Density [kg/m^3].
+    pub density: f64,
+}
+
+/// Carlson's fit `tau_y = 271700 phi^1.5239 tanh(6.33e-6 H)` (Carlson, "MR fluid design", LORD),
+/// coefficient [Pa].
+const CARLSON_COEFF: f64 = 271_700.0;
+/// Exponent of the volume fraction in Carlson's fit [-].
+const CARLSON_EXP: f64 = 1.5239;
+/// Field scale of the tanh saturation [m/A].
+const CARLSON_FIELD: f64 = 6.33e-6;
+
+/// The fluids known by name. MRF-132DG is the default; the others are LORD's sister fluids
+/// (volume fractions and 40 degC viscosities from their data sheets).
+const FLUIDS: [Fluid; 3] = [
+    Fluid {
+        name: "MRF-132DG",
+        volume_fraction: 0.32,
+        viscosity_40: 0.112,
+        density: 3050.0,
+    },
+    Fluid {
+        name: "MRF-122EG",
+        volume_fraction: 0.22,
+        viscosity_40: 0.042,
+        density: 2380.0,
+    },
+    Fluid {
+        name: "MRF-140CG",
+        volume_fraction: 0.40,
+        viscosity_40: 0.280,
+        density: 3640.0,
+    },
+];
+
+impl Fluid {
+    /// Looks a fluid up by name (case-insensitive).
+    pub fn by_name(name: &str) -> Option<Fluid> {
+        FLUIDS
+            .iter()
+            .find(|f| f.name.eq_ignore_ascii_case(name))
+            .cloned()
+    }
+
+    /// Names of all known fluids.
+    pub fn names() -> Vec<&'static str> {
+        FLUIDS.iter().map(|f| f.name).collect()
+    }
+
+    /// Saturation yield stress, the limit of `tau_y` for large fields [Pa].
+    pub fn tau_saturation(&self) -> f64 {
+        CARLSON_COEFF * self.volume_fraction.powf(CARLSON_EXP)
+    }
+
+    /// Yield stress `tau_y(H)` [Pa] at field `h` [A/m] (negative fields act like positive ones).
+    pub fn yield_stress(&self, h: f64) -> f64 {
+        self.tau_saturation() * (CARLSON_FIELD * h.abs()).tanh()
+    }
+}

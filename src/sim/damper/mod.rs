@@ -1,0 +1,178 @@
+//! Damper models (MODEL.md section 6), each with the same interface: given the stroke, the rod
+//! speed and the commanded coil current, the force and the rates of the damper's own states.
+//!
+//! Sign convention: the force `R` is positive when it resists extension, so the power absorbed by
+//! the damper is `R v` (`v` = rate of extension).
+
+pub mod bingham;
+pub mod bouc_wen;
+pub mod fluid;
+pub mod maxwell;
+pub mod thermal;
+
+use crate::sim::scenario::{DamperConfig, DamperModel};
+use bingham::Bingham;
+use bouc_wen::BoucWen;
+use maxwell::Maxwell;
+use thermal::Thermal;
+
+/// Number of state slots of one damper: temperature [degC], absorbed energy [J], then up to three
+/// model states (bingham: effective current [A]; maxwell: current [A], series force [N];
+/// bouc-wen: filtered voltage u [V], z [m], y [m]).
+pub const DAMPER_SLOTS: usize = 5;
+/// Slot of the temperature [degC].
+pub const SLOT_TEMPERATURE: usize = 0;
+/// Slot of the absorbed energy [J].
+pub const SLOT_ENERGY: usize = 1;
+
+/// The force law of a damper.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DamperKind {
+    /// No damper: zero force.
+    None,
+    /// Hydraulic dashpot with coefficient [N s/m] at the reference temperature.
+    Viscous(f64),
+    /// MR damper, Bingham plastic in valve mode.
+    Bingham(Bingham),
+    /// MR damper, Spencer's modified Bouc-Wen.
+    BoucWen(BoucWen),
+    /// The paper's Maxwell-type model around a Bingham inner damper.
+    Maxwell(Maxwell),
+}
+
+/// One damper: force law, heating and coil.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Damper {
+    /// The force law.
+    pub kind: DamperKind,
+    /// Lumped heating and viscosity-temperature law.
+    pub thermal: Thermal,
+    /// Coil resistance [ohm].
+    pub coil_resistance: f64,
+}
+
+/// What one evaluation of a damper gives besides the state rates.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DamperOutput {
+    /// Force `R` [N], > 0 resisting extension.
+    pub force: f64,
+    /// Effective coil current [A] (after the field lag); 0 for passive dampers.
+    pub current: f64,
+}
+
+impl Damper {
+    /// Builds a damper from a validated scenario table.
+    pub fn from_config(d: &DamperConfig) -> Damper {
+        let kind = match d.model {
+            DamperModel::None => DamperKind::None,
+            DamperModel::Viscous => DamperKind::Viscous(d.damping),
+            DamperModel::Bingham => DamperKind::Bingham(Bingham::from_config(d)),
+            DamperModel::BoucWen => DamperKind::BoucWen(BoucWen::from_config(d)),
+            DamperModel::Maxwell => DamperKind::Maxwell(Maxwell::from_config(d)),
+        };
+        Damper {
+            kind,
+            thermal: Thermal {
+                heat_capacity: d.heat_capacity,
+                heat_transfer: d.heat_transfer,
+                ambient: d.ambient_temperature,
+                reference: d.reference_temperature,
+                viscosity_coefficient: d.viscosity_temperature_coefficient,
+            },
+            coil_resistance: d.coil_resistance,
+        }
+    }
+
+    /// Whether the damper's force depends on a coil current.
+    pub fn is_controllable(&self) -> bool {
+        matches!(
+            self.kind,
+            DamperKind::Bingham(_) | DamperKind::BoucWen(_) | DamperKind::Maxwell(_)
+        )
+    }
+
+    /// Initial slots: ambient temperature, no energy, field settled at the commanded current `i` [A].
+    pub fn initial_slots(&self, i: f64) -> [f64; DAMPER_SLOTS] {
+        let mut s = [0.0; DAMPER_SLOTS];
+        s[SLOT_TEMPERATURE] = self.thermal.ambient;
+        match &self.kind {
+            DamperKind::Bingham(_) | DamperKind::Maxwell(_) => s[2] = i,
+            DamperKind::BoucWen(bw) => s[2] = bw.driver_gain * i,
+            DamperKind::None | DamperKind::Viscous(_) => {}
+        }
+        s
+    }
+
+    /// Force at rest at the nominal length with the initial internal states [N]: the part of the
+    /// static load that the drive's holding torque balances (MODEL.md section 4, preloads).
+    pub fn rest_force(&self) -> f64 {
+        match &self.kind {
+            DamperKind::BoucWen(bw) => bw.rest_force(),
+            DamperKind::Maxwell(m) => m.preload,
+            _ => 0.0,
+        }
+    }
+
+    /// Evaluates the damper at stroke `x` [m] (from its nominal length), rod speed `v` [m/s] and
+    /// commanded current `i_cmd` [A]; writes the slot rates into `ds`.
+    pub fn eval(&self, x: f64, v: f64, i_cmd: f64, s: &[f64], ds: &mut [f64]) -> DamperOutput {
+        let temp = s[SLOT_TEMPERATURE];
+        let mut out = DamperOutput::default();
+        ds[2..DAMPER_SLOTS].fill(0.0);
+        match &self.kind {
+            DamperKind::None => {}
+            DamperKind::Viscous(c) => out.force = c * self.thermal.viscosity_factor(temp) * v,
+            DamperKind::Bingham(b) => {
+                let (i, di) = lagged_current(b.response_time, s[2], i_cmd);
+                ds[2] = di;
+                let eta = b.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
+                out.force = b.force(v, i, eta);
+                out.current = i;
+            }
+            DamperKind::Maxwell(m) => {
+                let (i, di) = lagged_current(m.inner.response_time, s[2], i_cmd);
+                ds[2] = di;
+                let eta = m.inner.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
+                let (f, dfs) = m.rates(x, v, s[3], i, eta);
+                ds[3] = dfs;
+                out.force = f;
+                out.current = i;
+            }
+            DamperKind::BoucWen(bw) => {
+                let r = bw.rates(x, v, s[2], s[3], s[4], bw.driver_gain * i_cmd);
+                ds[2] = r.du;
+                ds[3] = r.dz;
+                ds[4] = r.dy;
+                out.force = r.force;
+                out.current = if bw.driver_gain > 0.0 {
+                    s[2].max(0.0) / bw.driver_gain
+                } else {
+                    0.0
+                };
+            }
+        }
+        let power = out.force * v;
+        ds[SLOT_ENERGY] = power;
+        ds[SLOT_TEMPERATURE] = self.thermal.rate(power, temp);
+        out
+    }
+
+    /// Electrical power of the coil [W] at effective current `i` [A].
+    pub fn coil_power(&self, i: f64) -> f64 {
+        if self.is_controllable() {
+            i * i * self.coil_resistance
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Effective current and its rate for a first-order lag of time constant `tau` [s]; with
+/// `tau = 0` the current follows the command at once.
+fn lagged_current(tau: f64, i_eff: f64, i_cmd: f64) -> (f64, f64) {
+    if tau > 0.0 {
+        (i_eff, (i_cmd - i_eff) / tau)
+    } else {
+        (i_cmd, 0.0)
+    }
+}

@@ -1,0 +1,106 @@
+//! Errors of the core: every bad input becomes one of these values, never a panic.
+
+use std::fmt;
+
+/// Everything that can go wrong while reading a scenario or running it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimError {
+    /// A scenario file (or preset) could not be read or parsed.
+    Parse {
+        /// The file (or preset name) that failed.
+        file: String,
+        /// What the parser said, including the line and key where known.
+        message: String,
+    },
+    /// A key holds a value outside its allowed range or set.
+    Invalid {
+        /// The dotted key, e.g. `terrain.height`.
+        key: String,
+        /// The offending value as written.
+        value: String,
+        /// What is allowed, e.g. `0 < value <= 0.5 m`.
+        allowed: String,
+    },
+    /// A `--set KEY=VALUE` override is malformed or names an unknown key.
+    Override {
+        /// The override as given.
+        given: String,
+        /// Why it was refused.
+        reason: String,
+    },
+    /// A data file (road profile, measured motion) is unreadable or malformed.
+    Data {
+        /// The file.
+        file: String,
+        /// The 1-based line, when the problem is in one line.
+        line: Option<usize>,
+        /// What is wrong.
+        message: String,
+    },
+    /// The physical set-up has no static equilibrium or is otherwise impossible.
+    Physics {
+        /// What is wrong and which keys to change.
+        message: String,
+    },
+    /// The integration produced a non-finite value.
+    Diverged {
+        /// Simulated time [s] at which the state stopped being finite.
+        t: f64,
+        /// The first non-finite quantity found.
+        quantity: String,
+    },
+    /// Writing an output failed.
+    Io {
+        /// The file.
+        file: String,
+        /// The system's message.
+        message: String,
+    },
+}
+
+impl SimError {
+    /// Shorthand for [`SimError::Invalid`].
+    pub fn invalid(key: &str, value: impl fmt::Display, allowed: impl Into<String>) -> Self {
+        SimError::Invalid {
+            key: key.to_string(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Parse { file, message } => write!(f, "{file}: {message}"),
+            SimError::Invalid {
+                key,
+                value,
+                allowed,
+            } => write!(f, "invalid value for `{key}`: {value} (allowed: {allowed})"),
+            SimError::Override { given, reason } => write!(f, "--set {given}: {reason}"),
+            SimError::Data {
+                file,
+                line: Some(line),
+                message,
+            } => write!(f, "{file}, line {line}: {message}"),
+            SimError::Data {
+                file,
+                line: None,
+                message,
+            } => write!(f, "{file}: {message}"),
+            SimError::Physics { message } => write!(f, "{message}"),
+            SimError::Diverged { t, quantity } => write!(
+                f,
+                "the simulation diverged at t = {t:.6} s ({quantity} is not finite); \
+                 reduce sim.dt or check stiffnesses and masses"
+            ),
+            SimError::Io { file, message } => write!(f, "{file}: {message}"),
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+/// Result type of the core.
+pub type SimResult<T> = Result<T, SimError>;

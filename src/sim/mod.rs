@@ -1,0 +1,43 @@
+//! The simulation core of mrarm: pure Rust, no GUI, clock or file system.
+//!
+//! # Frames, signs and units
+//! - SI units throughout (m, kg, s, N, rad, A, A/m, Pa); temperatures in degC. Scenario keys
+//!   ending in `_deg` are degrees, `_mm` millimetres.
+//! - World frame: x forward (direction of travel), z up; side view with x to the right. Angles
+//!   are measured from +x towards +z (counter-clockwise). Hull pitch `theta > 0` is nose-up.
+//! - World x = 0 is the hull's centre of gravity at t = 0; the hull moves at constant speed.
+//! - All chassis and arm coordinates are deviations from the static equilibrium on flat ground,
+//!   which is solved when the model is built; the hull frame is the hull's attitude at rest.
+//! - A damper force `R > 0` resists extension; the power it absorbs is `R v`.
+//!
+//! # Structure
+//! [`scenario`] parses and validates a TOML scenario; [`model::Model::build`] turns it into the
+//! constant [`model::Model`]; [`state::State`] holds what is integrated; [`rhs::rhs`] evaluates
+//! the right-hand side in a fixed order; [`integrator`] steps it; [`run::Simulation`] is the
+//! driver that the command line, the apps and the tests share.
+
+pub mod arm;
+pub mod chassis;
+pub mod control;
+pub mod coupled;
+pub mod damper;
+pub mod error;
+pub mod integrator;
+pub mod metrics;
+pub mod model;
+pub mod motion;
+pub mod mount;
+pub mod outputs;
+pub mod rhs;
+pub mod road;
+pub mod run;
+pub mod scenario;
+pub mod spline;
+pub mod state;
+pub mod stroke;
+pub mod table_csv;
+
+pub use error::{SimError, SimResult};
+pub use model::Model;
+pub use run::{run, RunResult, Simulation};
+pub use scenario::Scenario;

@@ -1,0 +1,99 @@
+//! Prescribed base motion from a measured CSV `t,z_A,theta[,x_A]` (MODEL.md section 3), the way
+//! the paper measured it from video: interpolated by cubic splines and differentiated analytically.
+
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::spline::Spline;
+use crate::sim::table_csv::{check_increasing, parse_numeric_csv};
+
+/// Measured motion of hinge A and of the hull pitch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    /// `z_A(t)`: displacement of A from its static height [m].
+    pub z_a: Spline,
+    /// `theta(t)`: hull pitch [rad], > 0 nose-up.
+    pub theta: Spline,
+    /// `x_A(t)` [m] when the file has it; otherwise `x_A = x_A(0) + v t`.
+    pub x_a: Option<Spline>,
+}
+
+/// Base kinematics at one instant: position, velocity and acceleration of A, pitch and its rates.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BaseMotion {
+    /// World x of A [m].
+    pub x: f64,
+    /// Displacement of A from its static height [m].
+    pub z: f64,
+    /// `x_A'` [m/s].
+    pub vx: f64,
+    /// `z_A'` [m/s].
+    pub vz: f64,
+    /// `x_A''` [m/s^2].
+    pub ax: f64,
+    /// `z_A''` [m/s^2].
+    pub az: f64,
+    /// Pitch [rad].
+    pub theta: f64,
+    /// Pitch rate [rad/s].
+    pub dtheta: f64,
+    /// Pitch acceleration [rad/s^2].
+    pub ddtheta: f64,
+}
+
+impl Motion {
+    /// Parses the CSV text; `duration` [s] must lie within the file's time span.
+    pub fn parse(text: &str, file: &str, duration: f64) -> SimResult<Motion> {
+        let table = parse_numeric_csv(text, file)?;
+        let t = table.column(file, "t")?;
+        let z = table.column(file, "z_A")?;
+        let th = table.column(file, "theta")?;
+        if t.len() < 4 {
+            return Err(SimError::Data {
+                file: file.into(),
+                line: None,
+                message: format!("measured motion needs at least 4 rows, found {}", t.len()),
+            });
+        }
+        check_increasing(t, file, "t")?;
+        if t[0] > 1e-9 || t[t.len() - 1] < duration - 1e-9 {
+            return Err(SimError::Data {
+                file: file.into(),
+                line: None,
+                message: format!(
+                    "the motion covers t = {} .. {} s but must cover 0 .. sim.duration = {duration} s",
+                    t[0],
+                    t[t.len() - 1]
+                ),
+            });
+        }
+        let x_a = match table.index("x_A") {
+            Some(j) => Some(Spline::new(t, &table.columns[j])),
+            None => None,
+        };
+        Ok(Motion {
+            z_a: Spline::new(t, z),
+            theta: Spline::new(t, th),
+            x_a,
+        })
+    }
+
+    /// Base kinematics at time `t` [s]; `x0` [m] and `speed` [m/s] give `x_A` when the file has none.
+    pub fn at(&self, t: f64, x0: f64, speed: f64) -> BaseMotion {
+        let (z, vz, az) = self.z_a.eval(t);
+        let (theta, dtheta, ddtheta) = self.theta.eval(t);
+        let (x, vx, ax) = match &self.x_a {
+            Some(s) => s.eval(t),
+            None => (x0 + speed * t, speed, 0.0),
+        };
+        BaseMotion {
+            x,
+            z,
+            vx,
+            vz,
+            ax,
+            az,
+            theta,
+            dtheta,
+            ddtheta,
+        }
+    }
+}

@@ -1,0 +1,152 @@
+//! The driver every front end shares: steps the model with controller samples and output
+//! samples falling exactly on step boundaries, and checks that the state stays finite.
+
+use crate::sim::control::Sensors;
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::integrator::{rk4_step, Scratch};
+use crate::sim::metrics::{Metrics, Summary};
+use crate::sim::model::Model;
+use crate::sim::outputs::Sample;
+use crate::sim::state::State;
+
+/// Joint deviation beyond which the small-oscillation arm model is declared diverged [rad].
+pub const MAX_JOINT_DEVIATION: f64 = 1.0;
+
+/// A model, its state and the driver's bookkeeping.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    /// The model.
+    pub model: Model,
+    /// The state.
+    pub state: State,
+    scratch: Scratch,
+    outputs_done: u64,
+}
+
+impl Simulation {
+    /// Starts at the model's static equilibrium.
+    pub fn new(model: Model) -> Simulation {
+        let mut state = model.initial_state();
+        state.samples = 1; // the command of t = 0 is part of the initial state
+        Simulation {
+            model,
+            state,
+            scratch: Scratch::default(),
+            outputs_done: 0,
+        }
+    }
+
+    /// Simulated time [s].
+    pub fn time(&self) -> f64 {
+        self.state.t
+    }
+
+    /// Output sample of the current state.
+    pub fn sample(&self) -> Sample {
+        Sample::of(&self.model, &self.state)
+    }
+
+    /// Advances to `t_end` [s], calling `on_sample` at every output instant `k / output_rate`
+    /// reached on the way (including t = 0 on the first call).
+    pub fn advance(&mut self, t_end: f64, on_sample: &mut dyn FnMut(&Sample)) -> SimResult<()> {
+        let model = &self.model;
+        let t_out = model.output_period;
+        let t_ctrl = model.controller.period;
+        let eps = 1e-9 * t_out.min(t_ctrl).min(model.dt);
+        loop {
+            let t = self.state.t;
+            let mut next_out = self.outputs_done as f64 * t_out;
+            while next_out <= t + eps {
+                on_sample(&Sample::of(model, &self.state));
+                self.outputs_done += 1;
+                next_out = self.outputs_done as f64 * t_out;
+            }
+            if t >= t_end - eps {
+                return Ok(());
+            }
+            let mut next_ctrl = self.state.samples as f64 * t_ctrl;
+            while next_ctrl <= t + eps {
+                let sensors = sensors_of(&Sample::of(model, &self.state));
+                self.state.command = model.controller.command(&sensors);
+                self.state.samples += 1;
+                next_ctrl = self.state.samples as f64 * t_ctrl;
+            }
+            // the next event, or a full step; an event a hair beyond a full step is taken at once
+            let event = next_out.min(next_ctrl).min(t_end);
+            let target = if event <= t + model.dt * (1.0 + 1e-6) {
+                event
+            } else {
+                t + model.dt
+            };
+            rk4_step(model, &mut self.state, target - t, &mut self.scratch);
+            self.state.t = target;
+            check_state(model, &self.state)?;
+        }
+    }
+}
+
+/// What the sensors read, from an output sample (the sensor models of MODEL.md section 7 build on it).
+pub fn sensors_of(s: &Sample) -> Sensors {
+    Sensors {
+        t: s.t,
+        q: s.q,
+        dq: s.dq,
+        pitch_rate: s.pitch_rate,
+        damper_rate: s.damper_rate,
+        damper_force: s.r,
+        d_c: s.d_c,
+    }
+}
+
+/// Fails with [`SimError::Diverged`] when the state is not finite or the arm left its range.
+fn check_state(model: &Model, state: &State) -> SimResult<()> {
+    let lay = &model.layout;
+    if let Some(i) = state.y[..lay.len].iter().position(|v| !v.is_finite()) {
+        return Err(SimError::Diverged {
+            t: state.t,
+            quantity: lay.name(i),
+        });
+    }
+    for k in 0..2 {
+        if state.y[lay.arm + k].abs() > MAX_JOINT_DEVIATION {
+            return Err(SimError::Diverged {
+                t: state.t,
+                quantity: format!("q{} beyond {MAX_JOINT_DEVIATION} rad", k + 1),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The result of a whole run.
+#[derive(Clone, Debug)]
+pub struct RunResult {
+    /// Output samples (empty when not kept).
+    pub samples: Vec<Sample>,
+    /// Metrics.
+    pub summary: Summary,
+}
+
+/// Runs a model for its scenario's duration. `keep` keeps the samples; `progress` gets the
+/// fraction done now and then.
+pub fn run(model: Model, keep: bool, progress: &mut dyn FnMut(f64)) -> SimResult<RunResult> {
+    let duration = model.scenario.sim.duration;
+    let mut metrics = Metrics::new(&model);
+    let mut samples = Vec::new();
+    let mut sim = Simulation::new(model);
+    let chunks = 50;
+    for c in 1..=chunks {
+        let t_end = duration * c as f64 / chunks as f64;
+        sim.advance(t_end, &mut |s| {
+            metrics.add(s);
+            if keep {
+                samples.push(*s);
+            }
+        })?;
+        progress(c as f64 / chunks as f64);
+    }
+    Ok(RunResult {
+        samples,
+        summary: metrics.summary(),
+    })
+}

@@ -1,0 +1,507 @@
+//! The scenario file's tables (MODEL.md section 11). Every field documents its unit, default and
+//! valid range; [`super::validate`] enforces the ranges.
+
+use serde::{Deserialize, Serialize};
+
+/// Which system is simulated.
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelKind {
+    /// Tracked chassis with the two-link arm (MODEL.md sections 3-5).
+    #[default]
+    Robot,
+    /// Two-mass oscillator of paper Fig. 3 (MODEL.md section 8).
+    QuarterCar,
+}
+
+/// How the arm and the hull interact.
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Coupling {
+    /// The paper's method: the arm is rigid for the hull, the hull drives the arm.
+    #[default]
+    OneWay,
+    /// The arm's reaction at A acts back on the hull.
+    TwoWay,
+}
+
+/// A whole scenario: one TOML file.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// Free text shown in listings (default: "unnamed").
+    pub name: String,
+    /// `"robot"` (default) or `"quarter-car"`.
+    pub model: ModelKind,
+    /// Integration and output settings.
+    pub sim: SimConfig,
+    /// The road.
+    pub terrain: Terrain,
+    /// The tracked chassis.
+    pub chassis: Chassis,
+    /// The two-link manipulator.
+    pub arm: Arm,
+    /// Damper in the rotary assembly at A (hull to link AB).
+    pub damper1: DamperConfig,
+    /// Damper in the rotary assembly at B (link AB to link BC).
+    pub damper2: DamperConfig,
+    /// The damper controller.
+    pub control: Control,
+    /// The two-mass oscillator (used when `model = "quarter-car"`).
+    pub quarter_car: QuarterCar,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Scenario {
+            name: "unnamed".into(),
+            model: ModelKind::Robot,
+            sim: SimConfig::default(),
+            terrain: Terrain::default(),
+            chassis: Chassis::default(),
+            arm: Arm::default(),
+            damper1: DamperConfig::default(),
+            damper2: DamperConfig::damper2_default(),
+            control: Control::default(),
+            quarter_car: QuarterCar::default(),
+        }
+    }
+}
+
+/// `[sim]`: integration and output.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimConfig {
+    /// Simulated time [s] (default 8, range (0, 3600]).
+    pub duration: f64,
+    /// Output samples per second [Hz] (default 500, range [1, 1e5]).
+    pub output_rate: f64,
+    /// `"one-way"` (default, the paper's method) or `"two-way"`.
+    pub coupling: Coupling,
+    /// Largest RK4 time step [s] (range [1e-6, 2e-3]). Leave it out for the automatic choice:
+    /// 5e-4 s, reduced where a damper or the wheels need less for stability and accuracy.
+    pub dt: Option<f64>,
+    /// Half-width of the band that defines the settling time of C [m] (default 0.001, range (0, 1]).
+    pub settle_band: f64,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        SimConfig {
+            duration: 8.0,
+            output_rate: 500.0,
+            coupling: Coupling::OneWay,
+            dt: None,
+            settle_band: 1e-3,
+        }
+    }
+}
+
+/// Road profile kinds (MODEL.md section 2).
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum ProfileKind {
+    /// Level road.
+    Flat,
+    /// One rectangular protrusion.
+    #[default]
+    Step,
+    /// `count` rectangular protrusions, `spacing` apart (leading edge to leading edge).
+    Steps,
+    /// `amplitude * sin(2 pi (x - start) / wavelength)` for `x >= start`, 0 before.
+    Sine,
+    /// ISO 8608 random road of class `class`, seeded by `seed`, starting at `start`.
+    Iso8608,
+    /// Profile `x,z` read from the CSV file `path`.
+    File,
+}
+
+/// `[terrain]`: the road under the tracks. World x = 0 is the hull's centre of gravity at t = 0.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Terrain {
+    /// Profile kind (default `"step"`).
+    pub profile: ProfileKind,
+    /// Protrusion height [m] (default 0.06, range (0, 0.5]).
+    pub height: f64,
+    /// Protrusion length along x [m] (default 0.25, range (0, 100]).
+    pub length: f64,
+    /// World x of the first leading edge, or where sine/random roads begin [m] (default 1.94, range [-100, 1e4]).
+    pub start: f64,
+    /// Number of protrusions for `"steps"` (default 3, range [1, 1000]).
+    pub count: u32,
+    /// Leading edge to leading edge of `"steps"` [m] (default 1.5, must exceed `length`).
+    pub spacing: f64,
+    /// Sine amplitude [m] (default 0.02, range (0, 0.5]).
+    pub amplitude: f64,
+    /// Sine wavelength [m] (default 1.0, range [0.05, 1000]).
+    pub wavelength: f64,
+    /// ISO 8608 road class, `"A"` (best) to `"H"` (default `"C"`).
+    pub class: String,
+    /// Seed of the random road (default 1); the same seed gives the same road everywhere.
+    pub seed: u64,
+    /// CSV file with header `x,z` [m], relative to the scenario file (profile `"file"`).
+    pub path: String,
+}
+
+impl Default for Terrain {
+    fn default() -> Self {
+        Terrain {
+            profile: ProfileKind::Step,
+            height: 0.06,
+            length: 0.25,
+            start: 1.94,
+            count: 3,
+            spacing: 1.5,
+            amplitude: 0.02,
+            wavelength: 1.0,
+            class: "C".into(),
+            seed: 1,
+            path: String::new(),
+        }
+    }
+}
+
+/// `[chassis]`: the tracked hull (MODEL.md section 3, table of section 13).
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Chassis {
+    /// Forward speed [m/s] (default 0.6, range [0, 20]).
+    pub speed: f64,
+    /// Hull mass without the arm [kg] (default 180, range (0, 1e5]).
+    pub mass: f64,
+    /// Hull pitch inertia about its own centre of gravity, without the arm [kg m^2] (default 25, range (0, 1e6]).
+    pub pitch_inertia: f64,
+    /// Road-wheel stations, x in the hull frame from the hull's CG [m] (default -0.44..0.44 in 5 steps; 2 to 12 stations).
+    pub wheel_x: Vec<f64>,
+    /// Road-wheel radius [m] (default 0.07, range (0, 1]).
+    pub wheel_radius: f64,
+    /// Unsprung mass per station [kg] (default 4, range (0, 1e3]).
+    pub wheel_mass: f64,
+    /// Suspension stiffness per station [N/m] (default 2.5e4, range (0, 1e8]).
+    pub suspension_stiffness: f64,
+    /// Suspension damping per station [N s/m] (default 600, range [0, 1e6]).
+    pub suspension_damping: f64,
+    /// Track/ground contact stiffness per station [N/m] (default 2.5e5, range (0, 1e9]).
+    pub track_stiffness: f64,
+    /// Track/ground contact damping per station [N s/m] (default 200, range [0, 1e6]).
+    pub track_damping: f64,
+    /// Hinge A in the hull frame from the hull's CG, `[a_x, a_z]` [m] (default [0.30, 0.20]).
+    pub hinge: [f64; 2],
+    /// Height of the hull's CG above the flat ground at rest [m] (default 0.30, range (0, 5]); it places
+    /// the robot in world coordinates (outputs, drawing) and does not change the dynamics.
+    pub cg_height: f64,
+    /// Optional CSV `t,z_A,theta[,x_A]` of measured base motion, relative to the scenario file.
+    /// When set, the chassis model is replaced by this prescribed motion.
+    pub motion: Option<String>,
+}
+
+impl Default for Chassis {
+    fn default() -> Self {
+        Chassis {
+            speed: 0.6,
+            mass: 180.0,
+            pitch_inertia: 25.0,
+            wheel_x: vec![-0.44, -0.22, 0.0, 0.22, 0.44],
+            wheel_radius: 0.07,
+            wheel_mass: 4.0,
+            suspension_stiffness: 2.5e4,
+            suspension_damping: 600.0,
+            track_stiffness: 2.5e5,
+            track_damping: 200.0,
+            hinge: [0.30, 0.20],
+            cg_height: 0.30,
+            motion: None,
+        }
+    }
+}
+
+/// `[arm]`: the two-link manipulator (MODEL.md section 4, paper Fig. 1).
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Arm {
+    /// Length of link AB [m] (default 0.70, range (0, 10]).
+    pub l1: f64,
+    /// Length of link BC [m] (default 0.60, range (0, 10]).
+    pub l2: f64,
+    /// Nominal angle of AB relative to the hull, counter-clockwise from +x [deg] (default 40, range [-180, 180]).
+    pub alpha1_deg: f64,
+    /// Nominal angle of BC relative to AB [deg] (default -70, range [-180, 180]).
+    pub alpha2_deg: f64,
+    /// Mass concentrated at hinge B [kg] (default 8, range (0, 1e4]).
+    pub m_b: f64,
+    /// Mass concentrated at C, gripper without payload [kg] (default 5, range (0, 1e4]).
+    pub m_c: f64,
+    /// Payload held at C [kg] (default 0, range [0, 1e4]).
+    pub payload: f64,
+    /// Torsional stiffness of the rotary assembly at A [N m/rad] (default 10000, range (0, 1e8]).
+    /// MODEL.md's starting value 4000 puts the arm's first mode (3.0 Hz) on the hull's pitch mode
+    /// and the wheel-passing frequency (both about 2.7 Hz at 0.6 m/s); see docs/model.md.
+    pub c1: f64,
+    /// Torsional stiffness of the rotary assembly at B [N m/rad] (default 4500, range (0, 1e8]).
+    pub c2: f64,
+    /// Viscous resistance of the assembly at A [N m s/rad] (default 6, range [0, 1e6]).
+    pub b1: f64,
+    /// Viscous resistance of the assembly at B [N m s/rad] (default 3, range [0, 1e6]).
+    pub b2: f64,
+}
+
+impl Default for Arm {
+    fn default() -> Self {
+        Arm {
+            l1: 0.70,
+            l2: 0.60,
+            alpha1_deg: 40.0,
+            alpha2_deg: -70.0,
+            m_b: 8.0,
+            m_c: 5.0,
+            payload: 0.0,
+            c1: 10000.0,
+            c2: 4500.0,
+            b1: 6.0,
+            b2: 3.0,
+        }
+    }
+}
+
+/// Damper models (MODEL.md section 6).
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum DamperModel {
+    /// MR damper in valve mode, Bingham plastic with the Yang coefficient (paper eq. 17-19).
+    #[default]
+    Bingham,
+    /// Spencer et al. (1997) modified Bouc-Wen model.
+    BoucWen,
+    /// The paper's Maxwell-type rheological model (Fig. 4, eq. 2-12) around a Bingham inner damper.
+    Maxwell,
+    /// Plain hydraulic damper with temperature-dependent viscosity.
+    Viscous,
+    /// No damper.
+    None,
+}
+
+/// `[damper1]`, `[damper2]`: mounting, model and the model's parameters. Keys of models other than
+/// the selected one are allowed and ignored, so that `--set damper1.model=...` can switch models.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct DamperConfig {
+    /// Model (default `"bingham"`).
+    pub model: DamperModel,
+    /// Rod end: distance from the joint along the lever `d_i` [m] (default 0.25 / 0.15, range (0, 10]).
+    pub mount_distance: f64,
+    /// Angle between lever and damper axis at q = 0, `phi_i` [deg] (default 75 / 60, range (0, 180)).
+    pub mount_angle_deg: f64,
+    /// Damper length at q = 0, `L_i` [m] (default 0.30 / 0.20, range (0, 10]).
+    pub length: f64,
+
+    // --- bingham (also the inner damper of maxwell) ---
+    /// Piston radius `r1` [m] (default 0.010, range (0, 0.5]).
+    pub piston_radius: f64,
+    /// Rod radius [m] (default 0.004, range [0, piston_radius)).
+    pub rod_radius: f64,
+    /// Annular gap `h = r2 - r1` [m] (default 0.001, range (0, 0.01]).
+    pub gap: f64,
+    /// Active pole length `Lg` [m] (default 0.006, range (0, 1]).
+    pub pole_length: f64,
+    /// Coil turns `N_coil` (default 150, range [1, 1e5]).
+    pub turns: f64,
+    /// Upper limit of the gap field [A/m] (default 3e5, range (0, 1e7]).
+    pub field_max: f64,
+    /// MR fluid by name (default `"MRF-132DG"`; also `"MRF-122EG"`, `"MRF-140CG"`).
+    pub fluid: String,
+    /// Field response time constant (coil L/R and fluid) [s] (default 0.010, range [0, 0.040]).
+    pub response_time: f64,
+    /// Seal friction force [N] (default 5, range [0, 1e4]).
+    pub seal_friction: f64,
+    /// Velocity that regularises sign(v) as tanh(v / smooth_velocity) [m/s] (default 0.001, range (0, 0.1]).
+    pub smooth_velocity: f64,
+    /// Coil resistance [ohm] (default 5, range (0, 1e3]); sets the coil power `I^2 R`.
+    pub coil_resistance: f64,
+
+    // --- bouc-wen (Spencer et al. 1997, SI units; defaults are the published prototype) ---
+    /// `c0a` [N s/m] (default 2100).
+    pub c0a: f64,
+    /// `c0b` [N s/(m V)] (default 350).
+    pub c0b: f64,
+    /// `k0` [N/m] (default 4690).
+    pub k0: f64,
+    /// `c1a` [N s/m] (default 28300).
+    pub c1a: f64,
+    /// `c1b` [N s/(m V)] (default 295).
+    pub c1b: f64,
+    /// `k1` accumulator stiffness [N/m] (default 500).
+    pub k1: f64,
+    /// `x0` initial displacement of the accumulator spring [m] (default 0.143).
+    pub x0: f64,
+    /// `alpha_a` [N/m] (default 14000).
+    pub alpha_a: f64,
+    /// `alpha_b` [N/(m V)] (default 69500).
+    pub alpha_b: f64,
+    /// `gamma` [1/m^2] (default 3.63e6).
+    pub gamma: f64,
+    /// `beta` [1/m^2] (default 3.63e6).
+    pub beta: f64,
+    /// `A` [-] (default 301).
+    pub a: f64,
+    /// Exponent `n` [-] (default 2, range [1, 10]).
+    pub n: f64,
+    /// Voltage filter rate `eta` [1/s] (default 190, range (0, 1e5]).
+    pub eta: f64,
+    /// Scale of all Bouc-Wen forces, for dampers of other sizes [-] (default 1, range (0, 1e3]).
+    pub force_scale: f64,
+    /// Current driver: volts per ampere of commanded current [V/A] (default 1.125, so 2 A gives 2.25 V).
+    pub driver_gain: f64,
+
+    // --- maxwell (paper Fig. 4) ---
+    /// Series spring `c_s` [N/m] (default 2e5, range (0, 1e10]).
+    pub series_stiffness: f64,
+    /// Parallel spring `c_p` [N/m] (default 0, range [0, 1e8]).
+    pub parallel_stiffness: f64,
+    /// Preload `F0` (gas spring) [N] (default 0, range [-1e5, 1e5]).
+    pub preload: f64,
+
+    // --- viscous (hydraulic baseline) ---
+    /// Damping coefficient at `reference_temperature` [N s/m] (default 300, range [0, 1e7]).
+    pub damping: f64,
+    /// Temperature at which `damping` (and the MR fluid's viscosity) is given [degC] (default 40).
+    pub reference_temperature: f64,
+    /// Viscosity falls as `exp(-k (T - T_ref))`; `k` [1/K] (default 0.025 hydraulic oil; MR fluids use 0.02).
+    pub viscosity_temperature_coefficient: f64,
+
+    // --- heating (all models) ---
+    /// Lumped heat capacity of the damper [J/K] (default 150, range (0, 1e7]).
+    pub heat_capacity: f64,
+    /// Heat transfer to ambient `hA` [W/K] (default 0.5, range [0, 1e5]).
+    pub heat_transfer: f64,
+    /// Ambient and initial temperature [degC] (default 20, range [-60, 150]).
+    pub ambient_temperature: f64,
+}
+
+impl Default for DamperConfig {
+    fn default() -> Self {
+        DamperConfig {
+            model: DamperModel::Bingham,
+            mount_distance: 0.25,
+            mount_angle_deg: 75.0,
+            length: 0.30,
+            piston_radius: 0.010,
+            rod_radius: 0.004,
+            gap: 0.001,
+            pole_length: 0.006,
+            turns: 150.0,
+            field_max: 3.0e5,
+            fluid: "MRF-132DG".into(),
+            response_time: 0.010,
+            seal_friction: 5.0,
+            smooth_velocity: 0.001,
+            coil_resistance: 5.0,
+            c0a: 2100.0,
+            c0b: 350.0,
+            k0: 4690.0,
+            c1a: 28300.0,
+            c1b: 295.0,
+            k1: 500.0,
+            x0: 0.143,
+            alpha_a: 14000.0,
+            alpha_b: 69500.0,
+            gamma: 3.63e6,
+            beta: 3.63e6,
+            a: 301.0,
+            n: 2.0,
+            eta: 190.0,
+            force_scale: 1.0,
+            driver_gain: 1.125,
+            series_stiffness: 2.0e5,
+            parallel_stiffness: 0.0,
+            preload: 0.0,
+            damping: 300.0,
+            reference_temperature: 40.0,
+            viscosity_temperature_coefficient: 0.025,
+            heat_capacity: 150.0,
+            heat_transfer: 0.5,
+            ambient_temperature: 20.0,
+        }
+    }
+}
+
+impl DamperConfig {
+    /// The default of `[damper2]`: the same damper, mounted at the elbow (section 13).
+    pub fn damper2_default() -> Self {
+        DamperConfig {
+            mount_distance: 0.15,
+            mount_angle_deg: 60.0,
+            length: 0.20,
+            ..DamperConfig::default()
+        }
+    }
+}
+
+/// Control laws (MODEL.md section 7).
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Law {
+    /// Constant per-damper currents `current1`, `current2` (also the passive off/on cases).
+    #[default]
+    Constant,
+}
+
+/// `[control]`: the mechatronic controller.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Control {
+    /// Control law (default `"constant"`).
+    pub law: Law,
+    /// Current of damper 1 for `law = "constant"` [A] (default 1.0, range [0, i_max]).
+    pub current1: f64,
+    /// Current of damper 2 for `law = "constant"` [A] (default 1.0, range [0, i_max]).
+    pub current2: f64,
+    /// Largest current the driver delivers [A] (default 2.0, range (0, 100]).
+    pub i_max: f64,
+    /// Controller sample rate [Hz] (default 1000, range [1, 1e5]).
+    pub sample_rate: f64,
+}
+
+impl Default for Control {
+    fn default() -> Self {
+        Control {
+            law: Law::Constant,
+            current1: 1.0,
+            current2: 1.0,
+            i_max: 2.0,
+            sample_rate: 1000.0,
+        }
+    }
+}
+
+/// `[quarter_car]`: the two-mass oscillator of paper Fig. 3.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct QuarterCar {
+    /// Sprung mass `m_s` [kg] (default 50, range (0, 1e5]).
+    pub sprung_mass: f64,
+    /// Unsprung mass `m_u` [kg] (default 6, range (0, 1e5]).
+    pub unsprung_mass: f64,
+    /// Suspension stiffness `k` [N/m] (default 2.5e4, range (0, 1e9]).
+    pub stiffness: f64,
+    /// Tyre/track stiffness `k_t` [N/m] (default 2.5e5, range (0, 1e10]).
+    pub tyre_stiffness: f64,
+    /// Suspension damper: a damper table as `[damper1]`, mounted straight (stroke = suspension travel).
+    pub damper: DamperConfig,
+}
+
+impl Default for QuarterCar {
+    fn default() -> Self {
+        QuarterCar {
+            sprung_mass: 50.0,
+            unsprung_mass: 6.0,
+            stiffness: 2.5e4,
+            tyre_stiffness: 2.5e5,
+            damper: DamperConfig {
+                model: DamperModel::Viscous,
+                damping: 600.0,
+                ..DamperConfig::default()
+            },
+        }
+    }
+}

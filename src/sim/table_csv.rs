@@ -1,0 +1,107 @@
+//! Reading small numeric CSV tables (road profiles, measured motion) with errors that name the
+//! file, the line and the value.
+
+use crate::sim::error::{SimError, SimResult};
+
+/// A numeric table: named columns of equal length.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumTable {
+    /// Column names from the header, trimmed.
+    pub names: Vec<String>,
+    /// `columns[j][i]`: value of column j in data row i.
+    pub columns: Vec<Vec<f64>>,
+}
+
+impl NumTable {
+    /// Index of the column `name`, if present.
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|n| n == name)
+    }
+
+    /// The column `name`, or an error naming the file and the columns found.
+    pub fn column(&self, file: &str, name: &str) -> SimResult<&[f64]> {
+        self.index(name)
+            .map(|j| self.columns[j].as_slice())
+            .ok_or_else(|| SimError::Data {
+                file: file.to_string(),
+                line: Some(1),
+                message: format!(
+                    "missing column `{name}` (header has: {})",
+                    self.names.join(",")
+                ),
+            })
+    }
+
+    /// Number of data rows.
+    pub fn rows(&self) -> usize {
+        self.columns.first().map_or(0, Vec::len)
+    }
+}
+
+/// Parses CSV text with a header line; every field must be a finite number. Lines starting with
+/// `#` are comments.
+pub fn parse_numeric_csv(text: &str, file: &str) -> SimResult<NumTable> {
+    let err = |line: Option<usize>, message: String| SimError::Data {
+        file: file.to_string(),
+        line,
+        message,
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .flexible(false)
+        .from_reader(text.as_bytes());
+    let names: Vec<String> = reader
+        .headers()
+        .map_err(|e| err(Some(1), format!("unreadable header: {e}")))?
+        .iter()
+        .map(|s| s.trim().to_string())
+        .collect();
+    if names.iter().all(|n| n.is_empty()) {
+        return Err(err(Some(1), "the file is empty or has no header".into()));
+    }
+    let mut columns = vec![Vec::new(); names.len()];
+    for record in reader.records() {
+        let record = record.map_err(|e| {
+            let line = e.position().map(|p| p.line() as usize);
+            err(line, format!("malformed row: {e}"))
+        })?;
+        let line = record.position().map(|p| p.line() as usize);
+        for (j, field) in record.iter().enumerate() {
+            let v: f64 = field.parse().map_err(|_| {
+                err(
+                    line,
+                    format!("`{field}` in column `{}` is not a number", names[j]),
+                )
+            })?;
+            if !v.is_finite() {
+                return Err(err(
+                    line,
+                    format!("`{field}` in column `{}` is not finite", names[j]),
+                ));
+            }
+            columns[j].push(v);
+        }
+    }
+    Ok(NumTable { names, columns })
+}
+
+/// Checks that a column increases strictly (an abscissa), naming the first offending row.
+pub fn check_increasing(values: &[f64], file: &str, name: &str) -> SimResult<()> {
+    for i in 1..values.len() {
+        if values[i] <= values[i - 1] {
+            return Err(SimError::Data {
+                file: file.to_string(),
+                // header is line 1, first data row line 2 (comments aside)
+                line: Some(i + 2),
+                message: format!(
+                    "column `{name}` must increase strictly: {} follows {}",
+                    values[i],
+                    values[i - 1]
+                ),
+            });
+        }
+    }
+    Ok(())
+}
