@@ -1,7 +1,7 @@
 //! A damper on a test rig: a sinusoidal stroke `x = A sin(2 pi f t)` imposed on one damper
 //! (MODEL.md section 10, "Damper characterisation"; Spencer et al. 1997 test conditions).
 
-use crate::sim::damper::{Damper, DamperKind, DAMPER_SLOTS, SLOT_ENERGY};
+use crate::sim::damper::{Damper, DamperKind, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
 
 /// Conditions of a stroke test.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,6 +31,8 @@ pub struct StrokePoint {
     pub f: f64,
     /// Work done on the damper since t = 0 [J].
     pub work: f64,
+    /// Damper temperature [degC].
+    pub temperature: f64,
 }
 
 /// Integration step of the rig for a damper [s]: small against the period and the damper's
@@ -50,28 +52,40 @@ pub fn rig_step(damper: &Damper, frequency: f64) -> f64 {
 /// Runs the test and returns `cycles * points_per_cycle + 1` points.
 pub fn stroke_test(damper: &Damper, test: &StrokeTest) -> Vec<StrokePoint> {
     let w = std::f64::consts::TAU * test.frequency;
-    let period = 1.0 / test.frequency;
-    let out_dt = period / test.points_per_cycle as f64;
+    let out_dt = 1.0 / test.frequency / test.points_per_cycle as f64;
     let substeps = (out_dt / rig_step(damper, test.frequency)).ceil().max(1.0) as usize;
-    let h = out_dt / substeps as f64;
-    let motion = |t: f64| {
-        (
-            test.amplitude * (w * t).sin(),
-            test.amplitude * w * (w * t).cos(),
-        )
-    };
-    let mut s = damper.initial_slots(test.current);
     let total = test.cycles as usize * test.points_per_cycle as usize;
-    let mut points = Vec::with_capacity(total + 1);
+    let (a, i) = (test.amplitude, test.current);
+    drive(
+        damper,
+        &|t| (a * (w * t).sin(), a * w * (w * t).cos(), i),
+        total,
+        out_dt,
+        substeps,
+    )
+}
+
+/// Drives a damper along any path `t -> (x [m], v [m/s], current [A])` from its initial state,
+/// with RK4 steps of `out_dt / substeps`; returns `outputs + 1` points spaced `out_dt` [s].
+pub fn drive(
+    damper: &Damper,
+    path: &dyn Fn(f64) -> (f64, f64, f64),
+    outputs: usize,
+    out_dt: f64,
+    substeps: usize,
+) -> Vec<StrokePoint> {
+    let h = out_dt / substeps as f64;
+    let mut s = damper.initial_slots(path(0.0).2);
+    let mut points = Vec::with_capacity(outputs + 1);
     let mut ds = [[0.0; DAMPER_SLOTS]; 4];
     let mut tmp = [0.0; DAMPER_SLOTS];
     let force_at = |t: f64, s: &[f64; DAMPER_SLOTS], ds: &mut [f64; DAMPER_SLOTS]| {
-        let (x, v) = motion(t);
-        damper.eval(x, v, test.current, s, ds).force
+        let (x, v, i) = path(t);
+        damper.eval(x, v, i, s, ds).force
     };
-    for j in 0..=total {
+    for j in 0..=outputs {
         let t0 = j as f64 * out_dt;
-        let (x, v) = motion(t0);
+        let (x, v, _) = path(t0);
         let f = force_at(t0, &s, &mut ds[0]);
         points.push(StrokePoint {
             t: t0,
@@ -79,12 +93,13 @@ pub fn stroke_test(damper: &Damper, test: &StrokeTest) -> Vec<StrokePoint> {
             v,
             f,
             work: s[SLOT_ENERGY],
+            temperature: s[SLOT_TEMPERATURE],
         });
-        if j == total {
+        if j == outputs {
             break;
         }
-        for i in 0..substeps {
-            let t = t0 + i as f64 * h;
+        for k in 0..substeps {
+            let t = t0 + k as f64 * h;
             force_at(t, &s, &mut ds[0]);
             for (stage, frac) in [0.5, 0.5, 1.0].into_iter().enumerate() {
                 for m in 0..DAMPER_SLOTS {
