@@ -46,7 +46,7 @@ pub enum SimError {
     Diverged {
         /// Simulated time [s] at which the state stopped being finite.
         t: f64,
-        /// The first non-finite quantity found.
+        /// What went wrong, e.g. `q1 is not finite`.
         quantity: String,
     },
     /// Writing an output failed.
@@ -92,7 +92,7 @@ impl fmt::Display for SimError {
             SimError::Physics { message } => write!(f, "{message}"),
             SimError::Diverged { t, quantity } => write!(
                 f,
-                "the simulation diverged at t = {t:.6} s ({quantity} is not finite); \
+                "the simulation diverged at t = {t:.6} s ({quantity}); \
                  reduce sim.dt or check stiffnesses and masses"
             ),
             SimError::Io { file, message } => write!(f, "{file}: {message}"),

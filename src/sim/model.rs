@@ -102,21 +102,24 @@ impl Model {
             controller: Controller::from_config(&s.control),
             cg_height: c.cg_height,
         };
-        model.dt = s.sim.dt.unwrap_or_else(|| model.auto_dt());
+        model.dt = match s.sim.dt {
+            Some(dt) => {
+                model.check_dt(dt)?;
+                dt
+            }
+            None => model.auto_dt(),
+        };
         Ok(model)
     }
 
-    /// The automatic step: [`DEFAULT_DT`], reduced so that RK4 stays well inside its stability
-    /// region (`lambda dt <= 1.5` for the fastest decay rate, `omega dt <= 0.4` for the fastest
-    /// oscillation) for the wheels and each damper's stiffest regime.
-    pub fn auto_dt(&self) -> f64 {
-        let mut dt = DEFAULT_DT;
+    /// The fastest oscillation [rad/s] and the fastest decay rate [1/s] of the model's linear
+    /// parts (wheels; each damper in its stiffest regime), estimated at the nominal pose.
+    pub fn fastest_rates(&self) -> (f64, f64) {
+        let (mut omega, mut lambda): (f64, f64) = (0.0, 0.0);
         if self.motion.is_none() {
             let ch = &self.chassis;
-            let omega = ((ch.k_s + ch.k_t) / ch.wheel_mass).sqrt();
-            dt = dt.min(0.4 / omega);
-            let lambda = (ch.c_s + ch.c_t) / ch.wheel_mass;
-            dt = dt.min(1.5 / lambda);
+            omega = omega.max(((ch.k_s + ch.k_t) / ch.wheel_mass).sqrt());
+            lambda = lambda.max((ch.c_s + ch.c_t) / ch.wheel_mass);
         }
         let m = self.arm.mass_matrix(0.0);
         // effective inertia of each joint with the other joint free
@@ -130,8 +133,8 @@ impl Model {
                 / d.thermal
                     .viscosity_factor(d.thermal.ambient + 60.0)
                     .max(1e-3);
-            let (rate, omega) = match &d.kind {
-                DamperKind::None => (0.0, 0.0),
+            let (rate, w) = match &d.kind {
+                DamperKind::None | DamperKind::BoucWen(_) => (0.0, 0.0),
                 DamperKind::Viscous(c) => (c * hot * lever2 / inertia[k], 0.0),
                 DamperKind::Bingham(b) => {
                     let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
@@ -154,26 +157,52 @@ impl Model {
                             .sqrt(),
                     )
                 }
-                DamperKind::BoucWen(_) => {
-                    dt = dt.min(BOUC_WEN_DT);
-                    (0.0, 0.0)
-                }
             };
-            if rate > 0.0 {
-                dt = dt.min(1.5 / rate);
-            }
-            if omega > 0.0 {
-                dt = dt.min(0.4 / omega);
-            }
+            lambda = lambda.max(rate);
+            omega = omega.max(w);
         }
-        // a round number keeps the steps aligned with output and controller samples
-        let exp = dt.log10().floor();
-        let unit = 10f64.powf(exp);
+        (omega, lambda)
+    }
+
+    /// The automatic step: [`DEFAULT_DT`], reduced so that RK4 stays well inside its stability
+    /// region (`lambda dt <= 1.5` for the fastest decay, `omega dt <= 0.4` for the fastest
+    /// oscillation), and [`BOUC_WEN_DT`] with a Bouc-Wen damper; rounded down to 1, 2 or 5 times a
+    /// power of ten so that steps stay aligned with output and controller samples.
+    pub fn auto_dt(&self) -> f64 {
+        let (omega, lambda) = self.fastest_rates();
+        let mut dt = DEFAULT_DT
+            .min(0.4 / omega.max(1e-12))
+            .min(1.5 / lambda.max(1e-12));
+        if self
+            .dampers
+            .iter()
+            .any(|d| matches!(d.kind, DamperKind::BoucWen(_)))
+        {
+            dt = dt.min(BOUC_WEN_DT);
+        }
+        let unit = 10f64.powf(dt.log10().floor());
         let mantissa = [5.0, 2.0, 1.0]
             .into_iter()
             .find(|m| m * unit <= dt * (1.0 + 1e-12))
             .unwrap_or(1.0);
         mantissa * unit
+    }
+
+    /// Refuses an explicit step beyond RK4's stability limit (`omega dt < 2.8`, `lambda dt < 2.7`).
+    fn check_dt(&self, dt: f64) -> SimResult<()> {
+        let (omega, lambda) = self.fastest_rates();
+        let limit = (2.5 / omega.max(1e-12)).min(2.5 / lambda.max(1e-12));
+        if dt > limit {
+            return Err(SimError::invalid(
+                "sim.dt",
+                dt,
+                format!(
+                    "at most {limit:.3e} s for this model (fastest oscillation {omega:.0} rad/s, fastest decay \
+                     {lambda:.0} 1/s); leave sim.dt out for the automatic step"
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// The static equilibrium: every deviation zero, dampers at ambient temperature with their

@@ -104,7 +104,7 @@ fn check_state(model: &Model, state: &State) -> SimResult<()> {
     if let Some(i) = state.y[..lay.len].iter().position(|v| !v.is_finite()) {
         return Err(SimError::Diverged {
             t: state.t,
-            quantity: lay.name(i),
+            quantity: format!("{} is not finite", lay.name(i)),
         });
     }
     for k in 0..2 {

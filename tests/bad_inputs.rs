@@ -1,0 +1,227 @@
+//! Bad input is an error that names the culprit, never a panic (STYLE.md point 5).
+
+use mrarm::presets;
+use mrarm::sim::{Model, Scenario, SimError};
+
+fn err_of(text: &str, overrides: &[&str], files: &[(&str, &str)]) -> String {
+    let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let read = |p: &str| -> Result<String, SimError> {
+        files
+            .iter()
+            .find(|f| f.0 == p)
+            .map(|f| f.1.to_string())
+            .ok_or_else(|| SimError::Data {
+                file: p.into(),
+                line: None,
+                message: "cannot read: no such file".into(),
+            })
+    };
+    let result = Scenario::from_toml_with_overrides(text, "bad.toml", &o)
+        .and_then(|s| Model::build(&s, &read));
+    match result {
+        Ok(_) => panic!("accepted: {text} {overrides:?}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+fn default_with(overrides: &[&str]) -> String {
+    err_of(presets::find("default").unwrap().text, overrides, &[])
+}
+
+fn assert_names(msg: &str, parts: &[&str]) {
+    for p in parts {
+        assert!(msg.contains(p), "message `{msg}` does not name `{p}`");
+    }
+}
+
+#[test]
+fn unknown_key_in_a_file_names_key_and_line() {
+    let msg = err_of("[terrain]\nheigth = 0.08\n", &[], &[]);
+    assert_names(&msg, &["bad.toml", "heigth", "line 2"]);
+}
+
+#[test]
+fn unknown_table_is_refused() {
+    assert_names(&err_of("[chasis]\nspeed = 1.0\n", &[], &[]), &["chasis"]);
+}
+
+#[test]
+fn wrong_type_names_the_key() {
+    assert_names(
+        &err_of("[chassis]\nmass = \"heavy\"\n", &[], &[]),
+        &["mass", "line 2"],
+    );
+}
+
+#[test]
+fn negative_mass() {
+    assert_names(
+        &default_with(&["chassis.mass=-5"]),
+        &["chassis.mass", "-5", "0 < value"],
+    );
+}
+
+#[test]
+fn zero_gap() {
+    assert_names(&default_with(&["damper1.gap=0"]), &["damper1.gap", "0"]);
+}
+
+#[test]
+fn rod_wider_than_piston() {
+    assert_names(
+        &default_with(&["damper2.rod_radius=0.02"]),
+        &["damper2.rod_radius", "0.02", "piston_radius"],
+    );
+}
+
+#[test]
+fn zero_duration() {
+    assert_names(&default_with(&["sim.duration=0"]), &["sim.duration", "0"]);
+}
+
+#[test]
+fn nan_in_a_file() {
+    assert_names(&err_of("[arm]\nc1 = nan\n", &[], &[]), &["arm.c1", "NaN"]);
+}
+
+#[test]
+fn infinite_stiffness() {
+    assert_names(&default_with(&["arm.c2=inf"]), &["arm.c2", "inf"]);
+}
+
+#[test]
+fn unknown_damper_model() {
+    assert_names(
+        &default_with(&["damper1.model=magic"]),
+        &["magic", "bingham"],
+    );
+}
+
+#[test]
+fn unknown_fluid() {
+    assert_names(
+        &default_with(&["damper1.fluid=\"honey\""]),
+        &["damper1.fluid", "honey", "MRF-132DG"],
+    );
+}
+
+#[test]
+fn current_above_the_driver_limit() {
+    assert_names(
+        &default_with(&["control.current1=3"]),
+        &["control.current1", "3", "i_max"],
+    );
+}
+
+#[test]
+fn unknown_override_key() {
+    assert_names(
+        &default_with(&["terrain.heigth=0.08"]),
+        &["terrain.heigth=0.08", "heigth"],
+    );
+}
+
+#[test]
+fn override_without_equals() {
+    assert_names(
+        &default_with(&["terrain.height"]),
+        &["terrain.height", "KEY=VALUE"],
+    );
+}
+
+#[test]
+fn unknown_iso_class() {
+    assert_names(
+        &default_with(&["terrain.profile=iso8608", "terrain.class=\"Z\""]),
+        &["terrain.class", "Z", "\"A\""],
+    );
+}
+
+#[test]
+fn one_wheel_station() {
+    assert_names(
+        &default_with(&["chassis.wheel_x=[0.1]"]),
+        &["chassis.wheel_x", "2 to 12"],
+    );
+}
+
+#[test]
+fn arm_far_outside_the_wheelbase_has_no_equilibrium() {
+    assert_names(
+        &default_with(&["chassis.hinge=[3.0, 0.2]", "arm.m_c=200"]),
+        &["no static equilibrium", "chassis.wheel_x"],
+    );
+}
+
+#[test]
+fn missing_profile_file() {
+    let msg = default_with(&["terrain.profile=file", "terrain.path=\"nowhere.csv\""]);
+    assert_names(&msg, &["nowhere.csv", "cannot read"]);
+}
+
+#[test]
+fn malformed_profile_csv_names_the_line() {
+    let text = "[terrain]\nprofile = \"file\"\npath = \"road.csv\"\n";
+    let msg = err_of(text, &[], &[("road.csv", "x,z\n0,0\n1,abc\n")]);
+    assert_names(&msg, &["road.csv", "line 3", "abc"]);
+}
+
+#[test]
+fn profile_x_must_increase() {
+    let text = "[terrain]\nprofile = \"file\"\npath = \"road.csv\"\n";
+    let msg = err_of(text, &[], &[("road.csv", "x,z\n0,0\n2,0.01\n1,0\n")]);
+    assert_names(&msg, &["road.csv", "line 4", "increase"]);
+}
+
+#[test]
+fn motion_csv_without_theta_column() {
+    let text = "[chassis]\nmotion = \"m.csv\"\n[sim]\nduration = 1.0\n";
+    let msg = err_of(text, &[], &[("m.csv", "t,z_A\n0,0\n1,0\n2,0\n3,0\n")]);
+    assert_names(&msg, &["m.csv", "theta"]);
+}
+
+#[test]
+fn motion_shorter_than_the_run() {
+    let text = "[chassis]\nmotion = \"m.csv\"\n[sim]\nduration = 10.0\n";
+    let msg = err_of(
+        text,
+        &[],
+        &[("m.csv", "t,z_A,theta\n0,0,0\n1,0,0\n2,0,0\n3,0,0\n")],
+    );
+    assert_names(&msg, &["m.csv", "sim.duration"]);
+}
+
+#[test]
+fn two_way_with_prescribed_motion() {
+    let msg = err_of(
+        "[sim]\ncoupling = \"two-way\"\n[chassis]\nmotion = \"m.csv\"\n",
+        &[],
+        &[],
+    );
+    assert_names(&msg, &["sim.coupling", "one-way"]);
+}
+
+#[test]
+fn a_step_beyond_the_stability_limit_is_refused() {
+    assert_names(
+        &default_with(&["sim.dt=0.002", "chassis.track_stiffness=1e9"]),
+        &["sim.dt", "0.002", "at most"],
+    );
+}
+
+#[test]
+fn a_diverging_run_stops_with_a_clear_error() {
+    // a Bouc-Wen damper with a hundred times the published A: its evolutionary variable is far
+    // too stiff for a 1 ms step (the automatic step would be 1e-4 s)
+    let p = presets::find("default").unwrap();
+    let o = vec![
+        "sim.dt=0.001".to_string(),
+        "damper1.model=bouc-wen".to_string(),
+        "damper1.a=3e4".to_string(),
+    ];
+    let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();
+    let model = Model::build(&s, &presets::read_data).unwrap();
+    let e = mrarm::sim::run(model, false, &mut |_| {}).unwrap_err();
+    assert!(matches!(e, SimError::Diverged { .. }), "{e}");
+    assert_names(&e.to_string(), &["diverged at t =", "sim.dt"]);
+}
