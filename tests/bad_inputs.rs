@@ -225,3 +225,11 @@ fn a_diverging_run_stops_with_a_clear_error() {
     assert!(matches!(e, SimError::Diverged { .. }), "{e}");
     assert_names(&e.to_string(), &["diverged at t =", "sim.dt"]);
 }
+
+#[test]
+fn a_step_higher_than_the_wheel_radius() {
+    assert_names(
+        &default_with(&["terrain.height=0.08"]),
+        &["terrain.height", "0.08", "wheel_radius"],
+    );
+}

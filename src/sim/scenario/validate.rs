@@ -46,6 +46,18 @@ fn within(key: &str, v: f64, lo: f64, hi: f64, unit: &str) -> SimResult<()> {
 pub fn validate(s: &Scenario) -> SimResult<()> {
     validate_sim(&s.sim)?;
     validate_terrain(&s.terrain)?;
+    let t = &s.terrain;
+    let steps = matches!(t.profile, ProfileKind::Step | ProfileKind::Steps);
+    if steps && s.model == ModelKind::Robot && t.height >= 0.95 * s.chassis.wheel_radius {
+        return Err(SimError::invalid(
+            "terrain.height",
+            t.height,
+            format!(
+                "below 0.95 chassis.wheel_radius = {:.4} m: a road wheel meets a higher step as a wall",
+                0.95 * s.chassis.wheel_radius
+            ),
+        ));
+    }
     validate_chassis(&s.chassis)?;
     validate_arm(&s.arm)?;
     validate_damper("damper1", &s.damper1)?;
