@@ -125,15 +125,14 @@ impl ChassisModel {
     }
 
     /// One-way hull accelerations `(z'', theta'')` from the total suspension force `sum_f` [N],
-    /// its moment about O `sum_m` [N m], pitch `theta` and pitch rate `dtheta`.
+    /// its moment about O `sum_m` [N m], `(sin, cos)` of the pitch and the pitch rate `dtheta`.
     pub fn hull_accelerations(
         &self,
         sum_f: f64,
         sum_m: f64,
-        theta: f64,
+        (s, c): (f64, f64),
         dtheta: f64,
     ) -> (f64, f64) {
-        let (s, c) = theta.sin_cos();
         let rcx = self.cg_offset[0] * c - self.cg_offset[1] * s;
         let rcz = self.cg_offset[0] * s + self.cg_offset[1] * c;
         let m = self.total_mass;

@@ -51,12 +51,14 @@ pub fn rhs(
     let mut sum_f = 0.0;
     let mut sum_m = 0.0;
     let (mut z, mut dz, mut theta, mut dtheta) = (0.0, 0.0, 0.0, 0.0);
+    let mut sc = (0.0, 1.0);
     if model.motion.is_none() {
         z = y[lay.hull];
         theta = y[lay.hull + 1];
         dz = y[lay.hull_rate];
         dtheta = y[lay.hull_rate + 1];
-        let (s, c) = theta.sin_cos();
+        sc = theta.sin_cos();
+        let (s, c) = sc;
         let x_hull = ch.speed * t;
         for i in 0..lay.wheels {
             let a = ch.stations[i];
@@ -111,8 +113,8 @@ pub fn rhs(
         None => {
             let (ddz, ddtheta, ddq) = match model.coupling {
                 Coupling::OneWay => {
-                    let (ddz, ddth) = ch.hull_accelerations(sum_f, sum_m, theta, dtheta);
-                    let acc_a = hinge_acceleration(ax, az, theta, dtheta, ddz, ddth);
+                    let (ddz, ddth) = ch.hull_accelerations(sum_f, sum_m, sc, dtheta);
+                    let acc_a = hinge_acceleration(ax, az, sc, dtheta, ddz, ddth);
                     (
                         ddz,
                         ddth,
@@ -127,8 +129,8 @@ pub fn rhs(
             };
             dy[lay.hull_rate] = ddz;
             dy[lay.hull_rate + 1] = ddtheta;
-            let (s, c) = theta.sin_cos();
-            let acc = hinge_acceleration(ax, az, theta, dtheta, ddz, ddtheta);
+            let (s, c) = sc;
+            let acc = hinge_acceleration(ax, az, sc, dtheta, ddz, ddtheta);
             p.base = BaseMotion {
                 x: p.x_hull + ax * c - az * s,
                 z: z + ax * s + az * (c - 1.0),
@@ -151,16 +153,15 @@ pub fn rhs(
 }
 
 /// World acceleration of hinge A at hull-frame offset `(ax, az)` for hull heave acceleration
-/// `ddz`, pitch `theta` and its rates (the hull moves forward at constant speed).
+/// `ddz`, `(sin, cos)` of the pitch and its rates (the hull moves forward at constant speed).
 pub fn hinge_acceleration(
     ax: f64,
     az: f64,
-    theta: f64,
+    (s, c): (f64, f64),
     dtheta: f64,
     ddz: f64,
     ddtheta: f64,
 ) -> [f64; 2] {
-    let (s, c) = theta.sin_cos();
     let w2 = dtheta * dtheta;
     [
         -ax * (ddtheta * s + w2 * c) - az * (ddtheta * c - w2 * s),

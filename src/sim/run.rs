@@ -66,7 +66,11 @@ impl Simulation {
             }
             let mut next_ctrl = self.state.samples as f64 * t_ctrl;
             while next_ctrl <= t + eps {
-                let sensors = sensors_of(&Sample::of(model, &self.state));
+                let sensors = if model.controller.needs_sensors() {
+                    sensors_of(&Sample::of(model, &self.state))
+                } else {
+                    Sensors::default()
+                };
                 self.state.command = model.controller.command(&sensors);
                 self.state.samples += 1;
                 next_ctrl = self.state.samples as f64 * t_ctrl;

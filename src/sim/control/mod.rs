@@ -47,6 +47,11 @@ impl Controller {
         }
     }
 
+    /// Whether the law reads the sensors (a constant law does not, so the driver skips them).
+    pub fn needs_sensors(&self) -> bool {
+        !matches!(self.law, Law::Constant)
+    }
+
     /// Currents to command after reading `sensors` [A], each within `[0, i_max]`.
     pub fn command(&self, _sensors: &Sensors) -> [f64; 2] {
         let raw = match self.law {

@@ -11,6 +11,8 @@ pub struct Fluid {
     pub viscosity_40: f64,
     /// Density [kg/m^3].
     pub density: f64,
+    /// Saturation yield stress `271700 phi^1.5239` [Pa], filled in by [`Fluid::by_name`].
+    tau_sat: f64,
 }
 
 /// Carlson's fit `tau_y = 271700 phi^1.5239 tanh(6.33e-6 H)` (Carlson, "MR fluid design", LORD),
@@ -29,18 +31,21 @@ const FLUIDS: [Fluid; 3] = [
         volume_fraction: 0.32,
         viscosity_40: 0.112,
         density: 3050.0,
+        tau_sat: 0.0,
     },
     Fluid {
         name: "MRF-122EG",
         volume_fraction: 0.22,
         viscosity_40: 0.042,
         density: 2380.0,
+        tau_sat: 0.0,
     },
     Fluid {
         name: "MRF-140CG",
         volume_fraction: 0.40,
         viscosity_40: 0.280,
         density: 3640.0,
+        tau_sat: 0.0,
     },
 ];
 
@@ -50,7 +55,10 @@ impl Fluid {
         FLUIDS
             .iter()
             .find(|f| f.name.eq_ignore_ascii_case(name))
-            .cloned()
+            .map(|f| Fluid {
+                tau_sat: CARLSON_COEFF * f.volume_fraction.powf(CARLSON_EXP),
+                ..f.clone()
+            })
     }
 
     /// Names of all known fluids.
@@ -60,7 +68,7 @@ impl Fluid {
 
     /// Saturation yield stress, the limit of `tau_y` for large fields [Pa].
     pub fn tau_saturation(&self) -> f64 {
-        CARLSON_COEFF * self.volume_fraction.powf(CARLSON_EXP)
+        self.tau_sat
     }
 
     /// Yield stress `tau_y(H)` [Pa] at field `h` [A/m] (negative fields act like positive ones).
