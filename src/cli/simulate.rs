@@ -138,5 +138,5 @@ pub fn summary_table(s: &Summary) -> String {
             format!("over {} s, dt = {} s", num(s.duration), num(s.dt)),
         ),
     ]);
-    format_table(&format!("{}", s.name), &rows)
+    format_table(&s.name, &rows)
 }

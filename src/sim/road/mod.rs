@@ -136,7 +136,9 @@ impl Road {
         match self {
             Road::Rects(rs) => {
                 let mut best = (0.0, 0.0);
-                for q in rs {
+                // protrusions are in order: skip those that end before the wheel's reach
+                let first = rs.partition_point(|q| q.x1 + r < x);
+                for q in rs[first..].iter().take_while(|q| q.x0 - r <= x) {
                     // closest point of the plateau to the wheel centre
                     let u = if x < q.x0 {
                         q.x0 - x
