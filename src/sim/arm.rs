@@ -42,6 +42,13 @@ pub struct ArmModel {
     pub tau10: f64,
     /// Drive holding torque at B [N m].
     pub tau20: f64,
+    /// `(sin, cos)` of `alpha1` and of `alpha2`.
+    alpha_sc: [(f64, f64); 2],
+}
+
+/// `(sin, cos)` of the sum of two angles given by their sines and cosines.
+fn add((sa, ca): (f64, f64), (sb, cb): (f64, f64)) -> (f64, f64) {
+    (sa * cb + ca * sb, ca * cb - sa * sb)
 }
 
 /// Positions and angles of the arm at one instant.
@@ -74,6 +81,10 @@ impl ArmModel {
             b2: a.b2,
             tau10: 0.0,
             tau20: 0.0,
+            alpha_sc: [
+                a.alpha1_deg.to_radians().sin_cos(),
+                a.alpha2_deg.to_radians().sin_cos(),
+            ],
         };
         let p1 = m.alpha1;
         let p2 = p1 + m.alpha2;
@@ -119,10 +130,27 @@ impl ArmModel {
         dq: [f64; 2],
         tau_d: [f64; 2],
     ) -> [f64; 2] {
-        let p1 = theta + self.alpha1 + q[0];
-        let p2 = p1 + self.alpha2 + q[1];
-        let (s1, c1) = p1.sin_cos();
-        let (s2, c2) = p2.sin_cos();
+        let q_sc = [q[0].sin_cos(), q[1].sin_cos()];
+        self.accelerations_sin_cos(theta.sin_cos(), q_sc, dtheta, ddtheta, acc_a, q, dq, tau_d)
+    }
+
+    /// [`ArmModel::accelerations`] with the sines and cosines of `theta`, `q1`, `q2` given (the
+    /// right-hand side shares them with the chassis and the damper mounts).
+    #[allow(clippy::too_many_arguments)]
+    pub fn accelerations_sin_cos(
+        &self,
+        theta_sc: (f64, f64),
+        q_sc: [(f64, f64); 2],
+        dtheta: f64,
+        ddtheta: f64,
+        acc_a: [f64; 2],
+        q: [f64; 2],
+        dq: [f64; 2],
+        tau_d: [f64; 2],
+    ) -> [f64; 2] {
+        let (s1, c1) = add(add(theta_sc, q_sc[0]), self.alpha_sc[0]);
+        let elbow = add(self.alpha_sc[1], q_sc[1]);
+        let (s2, c2) = add((s1, c1), elbow);
         let w1 = dtheta + dq[0];
         let w2 = w1 + dq[1];
         let (l1, l2, mb, mc) = (self.l1, self.l2, self.m_b, self.m_c);
@@ -141,7 +169,7 @@ impl ArmModel {
             - mb * l1 * n1_b
             - mc * (l1 * n1_c + l2 * n2_c);
         let f2 = tau_d[1] + self.tau20 - self.c2 * q[1] - self.b2 * dq[1] - mc * l2 * n2_c;
-        let cs = (self.alpha2 + q[1]).cos();
+        let cs = elbow.1;
         let m11 = (mb + mc) * l1 * l1 + mc * l2 * l2 + 2.0 * mc * l1 * l2 * cs;
         let m12 = mc * l2 * (l2 + l1 * cs);
         let m22 = mc * l2 * l2;

@@ -31,15 +31,32 @@ impl Default for Scratch {
 
 /// Advances `state` by `h` seconds with the currents held at `state.command`.
 pub fn rk4_step(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
+    first_stage(model, state, sc);
+    rk4_finish(model, state, h, sc);
+}
+
+/// Evaluates the first RK4 stage at `state` into the scratch (its probe then describes `state`).
+pub fn first_stage(model: &Model, state: &State, sc: &mut Scratch) {
+    rhs(
+        model,
+        state.t,
+        &state.y,
+        state.command,
+        &mut sc.k[0],
+        &mut sc.probe,
+    );
+}
+
+/// Completes an RK4 step whose first stage [`first_stage`] has evaluated at `state`.
+pub fn rk4_finish(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
     let n = model.layout.len;
     let t = state.t;
     let cmd = state.command;
     let y = state.y;
     let mut probe = Probe::default();
-    rhs(model, t, &y, cmd, &mut sc.k[0], &mut sc.probe);
-    for (stage, (frac, weight)) in [(0.5, 0), (0.5, 1), (1.0, 2)].into_iter().enumerate() {
+    for (stage, frac) in [0.5, 0.5, 1.0].into_iter().enumerate() {
         for i in 0..n {
-            sc.tmp[i] = y[i] + frac * h * sc.k[weight][i];
+            sc.tmp[i] = y[i] + frac * h * sc.k[stage][i];
         }
         let (_, rest) = sc.k.split_at_mut(stage + 1);
         rhs(model, t + frac * h, &sc.tmp, cmd, &mut rest[0], &mut probe);

@@ -13,7 +13,7 @@ use crate::sim::scenario::{Coupling, ModelKind, Scenario};
 use crate::sim::state::{Layout, State, MAX_STATES};
 
 /// Default largest time step [s].
-pub const DEFAULT_DT: f64 = 5e-4;
+pub const DEFAULT_DT: f64 = 1e-3;
 /// Largest time step with a Bouc-Wen damper [s] (its evolutionary variable is stiff).
 pub const BOUC_WEN_DT: f64 = 1e-4;
 
@@ -124,8 +124,8 @@ impl Model {
         let m = self.arm.mass_matrix(0.0);
         // effective inertia of each joint with the other joint free
         let inertia = [m[0] - m[1] * m[1] / m[2], m[2] - m[1] * m[1] / m[0]];
-        let i_max = self.controller.i_max;
         for k in 0..2 {
+            let i_max = self.controller.max_current(k);
             let lever2 = self.mounts[k].at(0.0).lever.powi(2);
             let d = &self.dampers[k];
             // viscosity may fall by up to this factor as the damper warms

@@ -54,7 +54,11 @@ impl Mount {
 
     /// Geometry at joint deviation `q` [rad].
     pub fn at(&self, q: f64) -> MountState {
-        let (s, c) = q.sin_cos();
+        self.at_sin_cos(q.sin_cos())
+    }
+
+    /// Geometry at the joint deviation whose sine and cosine are given.
+    pub fn at_sin_cos(&self, (s, c): (f64, f64)) -> MountState {
         let dx = self.distance * c - self.body[0];
         let dz = self.distance * s - self.body[1];
         let len = (dx * dx + dz * dz).sqrt();

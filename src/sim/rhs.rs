@@ -86,9 +86,10 @@ pub fn rhs(
     // --- arm state, damper geometry and forces (they do not depend on accelerations) ---
     let q = [y[lay.arm], y[lay.arm + 1]];
     let dq = [y[lay.arm + 2], y[lay.arm + 3]];
+    let q_sc = [q[0].sin_cos(), q[1].sin_cos()];
     let mut tau = [0.0; 2];
     for k in 0..2 {
-        let m = model.mounts[k].at(q[k]);
+        let m = model.mounts[k].at_sin_cos(q_sc[k]);
         let rate = m.lever * dq[k];
         let o = lay.damper[k];
         let (s, ds) = (&y[o..o + DAMPER_SLOTS], &mut dy[o..o + DAMPER_SLOTS]);

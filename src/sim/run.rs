@@ -3,7 +3,7 @@
 
 use crate::sim::control::Sensors;
 use crate::sim::error::{SimError, SimResult};
-use crate::sim::integrator::{rk4_step, Scratch};
+use crate::sim::integrator::{first_stage, rk4_finish, Scratch};
 use crate::sim::metrics::{Metrics, Summary};
 use crate::sim::model::Model;
 use crate::sim::outputs::Sample;
@@ -55,9 +55,11 @@ impl Simulation {
         let eps = 1e-9 * t_out.min(t_ctrl).min(model.dt);
         loop {
             let t = self.state.t;
+            // one evaluation at the step's start serves the outputs, the sensors and RK4's first stage
+            first_stage(model, &self.state, &mut self.scratch);
             let mut next_out = self.outputs_done as f64 * t_out;
             while next_out <= t + eps {
-                on_sample(&Sample::of(model, &self.state));
+                on_sample(&Sample::from_probe(model, &self.state, &self.scratch.probe));
                 self.outputs_done += 1;
                 next_out = self.outputs_done as f64 * t_out;
             }
@@ -67,11 +69,15 @@ impl Simulation {
             let mut next_ctrl = self.state.samples as f64 * t_ctrl;
             while next_ctrl <= t + eps {
                 let sensors = if model.controller.needs_sensors() {
-                    sensors_of(&Sample::of(model, &self.state))
+                    sensors_of(&Sample::from_probe(model, &self.state, &self.scratch.probe))
                 } else {
                     Sensors::default()
                 };
-                self.state.command = model.controller.command(&sensors);
+                let command = model.controller.command(&sensors);
+                if command != self.state.command {
+                    self.state.command = command;
+                    first_stage(model, &self.state, &mut self.scratch);
+                }
                 self.state.samples += 1;
                 next_ctrl = self.state.samples as f64 * t_ctrl;
             }
@@ -82,7 +88,7 @@ impl Simulation {
             } else {
                 t + model.dt
             };
-            rk4_step(model, &mut self.state, target - t, &mut self.scratch);
+            rk4_finish(model, &mut self.state, target - t, &mut self.scratch);
             self.state.t = target;
             check_state(model, &self.state)?;
         }

@@ -47,6 +47,13 @@ impl Controller {
         }
     }
 
+    /// The largest current the law can command on damper `k` [A] (sets the automatic step).
+    pub fn max_current(&self, k: usize) -> f64 {
+        match self.law {
+            Law::Constant => self.current[k].clamp(0.0, self.i_max),
+        }
+    }
+
     /// Whether the law reads the sensors (a constant law does not, so the driver skips them).
     pub fn needs_sensors(&self) -> bool {
         !matches!(self.law, Law::Constant)
