@@ -209,7 +209,7 @@ impl Model {
     /// fields settled at the controller's first command.
     pub fn initial_state(&self) -> State {
         let mut y = [0.0; MAX_STATES];
-        let command = self.controller.command(&Default::default());
+        let command = self.controller.initial_command();
         for k in 0..2 {
             let slots = self.dampers[k].initial_slots(command[k]);
             let o = self.layout.damper[k];

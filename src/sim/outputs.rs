@@ -52,6 +52,8 @@ pub struct Sample {
     pub pitch_rate: f64,
     /// Joint rates [rad/s].
     pub dq: [f64; 2],
+    /// Acceleration of C in the hull frame (x along, z normal) [m/s^2].
+    pub acc_c: [f64; 2],
 }
 
 impl Sample {
@@ -76,6 +78,16 @@ impl Sample {
         };
         let n = model.chassis.stations.len();
         let lay = &model.layout;
+        // C'' = A'' + l1 (p1'' n1 - p1'^2 e1) + l2 (p2'' n2 - p2'^2 e2)
+        let (w1, w2) = (b.dtheta + p.dq[0], b.dtheta + p.dq[0] + p.dq[1]);
+        let (a1, a2) = (b.ddtheta + p.ddq[0], b.ddtheta + p.ddq[0] + p.ddq[1]);
+        let (s1, c1) = pose.p1.sin_cos();
+        let (s2, c2) = pose.p2.sin_cos();
+        let (l1, l2) = (model.arm.l1, model.arm.l2);
+        let acc = [
+            b.ax + l1 * (-a1 * s1 - w1 * w1 * c1) + l2 * (-a2 * s2 - w2 * w2 * c2),
+            b.az + l1 * (a1 * c1 - w1 * w1 * s1) + l2 * (a2 * c2 - w2 * w2 * s2),
+        ];
         let mut out = Sample {
             t: state.t,
             x_a: b.x,
@@ -93,6 +105,7 @@ impl Sample {
             pitch_rate: b.dtheta,
             dq: p.dq,
             damper_rate: p.damper_rate,
+            acc_c: [c * acc[0] + s * acc[1], -s * acc[0] + c * acc[1]],
             ..Sample::default()
         };
         for k in 0..2 {

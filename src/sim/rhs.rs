@@ -26,6 +26,8 @@ pub struct Probe {
     pub q: [f64; 2],
     /// Joint rates [rad/s].
     pub dq: [f64; 2],
+    /// Joint accelerations [rad/s^2].
+    pub ddq: [f64; 2],
     /// Damper geometry.
     pub mount: [MountState; 2],
     /// Damper extension rates [m/s].
@@ -147,6 +149,7 @@ pub fn rhs(
         }
     };
     p.z_hull = z;
+    p.ddq = ddq;
     dy[lay.arm] = dq[0];
     dy[lay.arm + 1] = dq[1];
     dy[lay.arm + 2] = ddq[0];

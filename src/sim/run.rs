@@ -1,7 +1,7 @@
 //! The driver every front end shares: steps the model with controller samples and output
 //! samples falling exactly on step boundaries, and checks that the state stays finite.
 
-use crate::sim::control::Sensors;
+use crate::sim::control::{Memory, Sensors};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::integrator::{first_stage, rk4_finish, Scratch};
 use crate::sim::metrics::{Metrics, Summary};
@@ -21,6 +21,7 @@ pub struct Simulation {
     pub state: State,
     scratch: Scratch,
     outputs_done: u64,
+    memory: Memory,
 }
 
 impl Simulation {
@@ -28,11 +29,13 @@ impl Simulation {
     pub fn new(model: Model) -> Simulation {
         let mut state = model.initial_state();
         state.samples = 1; // the command of t = 0 is part of the initial state
+        let memory = model.controller.memory();
         Simulation {
             model,
             state,
             scratch: Scratch::default(),
             outputs_done: 0,
+            memory,
         }
     }
 
@@ -68,12 +71,18 @@ impl Simulation {
             }
             let mut next_ctrl = self.state.samples as f64 * t_ctrl;
             while next_ctrl <= t + eps {
-                let sensors = if model.controller.needs_sensors() {
-                    sensors_of(&Sample::from_probe(model, &self.state, &self.scratch.probe))
+                let ctrl = &model.controller;
+                let measured = if ctrl.needs_sensors() {
+                    let truth =
+                        sensors_of(&Sample::from_probe(model, &self.state, &self.scratch.probe));
+                    ctrl.measure(&truth, &mut self.memory)
                 } else {
-                    Sensors::default()
+                    Sensors {
+                        t,
+                        ..Sensors::default()
+                    }
                 };
-                let command = model.controller.command(&sensors);
+                let command = ctrl.command(model, &measured);
                 if command != self.state.command {
                     self.state.command = command;
                     first_stage(model, &self.state, &mut self.scratch);
@@ -95,16 +104,15 @@ impl Simulation {
     }
 }
 
-/// What the sensors read, from an output sample (the sensor models of MODEL.md section 7 build on it).
+/// The true values the sensors see, from an output sample.
 pub fn sensors_of(s: &Sample) -> Sensors {
     Sensors {
         t: s.t,
         q: s.q,
         dq: s.dq,
         pitch_rate: s.pitch_rate,
-        damper_rate: s.damper_rate,
+        acc_c: s.acc_c,
         damper_force: s.r,
-        d_c: s.d_c,
     }
 }
 

@@ -1,69 +1,219 @@
 //! The mechatronic controller (MODEL.md section 7): sampled at its own rate, it reads the sensors
-//! and commands each damper's coil current in `[0, i_max]`; the command is held between samples
-//! (zero-order hold) and reaches the fluid through the damper's field lag.
+//! (with noise, encoder quantisation and delay), applies its law and commands each damper's coil
+//! current in `[0, i_max]`; the command is held between samples (zero-order hold) and reaches the
+//! fluid through the damper's field lag.
 
-use crate::sim::scenario::{Control, Law};
+pub mod laws;
 
-/// What the feedback sensors read at a controller sample.
+use crate::sim::model::Model;
+use crate::sim::scenario::{Control, Law, ModelKind, Switching};
+use laws::{desired_force, is_dissipative, DamperView, Gains};
+use rand_core::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+use std::collections::VecDeque;
+
+/// What the feedback sensors read at a controller sample. For the quarter car `q` holds the
+/// sprung and unsprung heights `z_s, z_u` [m] and `dq` their rates.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Sensors {
     /// Time [s].
     pub t: f64,
-    /// Joint deviations `q1, q2` [rad].
+    /// Joint encoders `q1, q2` [rad].
     pub q: [f64; 2],
     /// Joint rates [rad/s].
     pub dq: [f64; 2],
     /// Hull pitch rate (rate gyro) [rad/s].
     pub pitch_rate: f64,
-    /// Damper extension rates [m/s].
-    pub damper_rate: [f64; 2],
-    /// Damper forces [N].
+    /// Accelerometer at C in the hull frame (x along, z normal) [m/s^2].
+    pub acc_c: [f64; 2],
+    /// Damper force sensors [N].
     pub damper_force: [f64; 2],
-    /// End-effector deviation `dC` in the hull frame (x, z) [m].
-    pub d_c: [f64; 2],
 }
 
 /// The controller's constant configuration.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Controller {
-    /// The law.
-    pub law: Law,
-    /// Constant currents [A].
-    pub current: [f64; 2],
-    /// Driver limit [A].
-    pub i_max: f64,
+    /// The law and its parameters, as in the scenario.
+    pub config: Control,
     /// Sample period [s].
     pub period: f64,
+    /// Delay in whole samples.
+    pub delay_samples: usize,
+}
+
+/// What the controller remembers between samples: the delay line and the noise generator.
+#[derive(Clone, Debug)]
+pub struct Memory {
+    delayed: VecDeque<Sensors>,
+    rng: Pcg64,
 }
 
 impl Controller {
     /// From the `[control]` table.
     pub fn from_config(c: &Control) -> Controller {
         Controller {
-            law: c.law,
-            current: [c.current1, c.current2],
-            i_max: c.i_max,
+            config: c.clone(),
             period: 1.0 / c.sample_rate,
+            delay_samples: (c.delay * c.sample_rate).round() as usize,
+        }
+    }
+
+    /// Fresh memory (empty delay line, seeded noise).
+    pub fn memory(&self) -> Memory {
+        Memory {
+            delayed: VecDeque::with_capacity(self.delay_samples + 1),
+            rng: Pcg64::seed_from_u64(self.config.seed),
         }
     }
 
     /// The largest current the law can command on damper `k` [A] (sets the automatic step).
     pub fn max_current(&self, k: usize) -> f64 {
-        match self.law {
-            Law::Constant => self.current[k].clamp(0.0, self.i_max),
+        let c = &self.config;
+        match c.law {
+            Law::Constant => [c.current1, c.current2][k].clamp(0.0, c.i_max),
+            Law::Pulse => c.pulse_current.min(c.i_max),
+            _ => c.i_max,
         }
     }
 
     /// Whether the law reads the sensors (a constant law does not, so the driver skips them).
     pub fn needs_sensors(&self) -> bool {
-        !matches!(self.law, Law::Constant)
+        !matches!(self.config.law, Law::Constant | Law::Pulse)
     }
 
-    /// Currents to command after reading `sensors` [A], each within `[0, i_max]`.
-    pub fn command(&self, _sensors: &Sensors) -> [f64; 2] {
-        let raw = match self.law {
-            Law::Constant => self.current,
-        };
-        [raw[0].clamp(0.0, self.i_max), raw[1].clamp(0.0, self.i_max)]
+    /// The command at time `t` before any sensor has been read (the initial state's).
+    pub fn initial_command(&self) -> [f64; 2] {
+        let c = &self.config;
+        match c.law {
+            Law::Constant => [
+                c.current1.clamp(0.0, c.i_max),
+                c.current2.clamp(0.0, c.i_max),
+            ],
+            Law::Pulse => [laws::pulse(0.0, c.pulse_current, c.pulse_period, c.pulse_width); 2],
+            _ => [0.0; 2],
+        }
     }
+
+    /// What the sensors report for the true values `truth`: noise, encoder steps, then the delay.
+    pub fn measure(&self, truth: &Sensors, mem: &mut Memory) -> Sensors {
+        let c = &self.config;
+        let mut m = *truth;
+        let mut noise = |sd: f64| {
+            if sd > 0.0 {
+                sd * gaussian(&mut mem.rng)
+            } else {
+                0.0
+            }
+        };
+        for k in 0..2 {
+            m.q[k] += noise(c.noise_angle);
+            if c.resolution_angle > 0.0 {
+                m.q[k] = (m.q[k] / c.resolution_angle).round() * c.resolution_angle;
+            }
+            m.dq[k] += noise(c.noise_rate);
+            m.acc_c[k] += noise(c.noise_accel);
+            m.damper_force[k] += noise(c.noise_force);
+        }
+        m.pitch_rate += noise(c.noise_rate);
+        mem.delayed.push_back(m);
+        if mem.delayed.len() > self.delay_samples + 1 {
+            mem.delayed.pop_front();
+        }
+        // until the line is full the oldest reading stands in
+        *mem.delayed.front().unwrap_or(&m)
+    }
+
+    /// Currents to command [A], each within `[0, i_max]`, from the measured sensors.
+    pub fn command(&self, model: &Model, m: &Sensors) -> [f64; 2] {
+        let c = &self.config;
+        match c.law {
+            Law::Constant | Law::Pulse => {
+                let mut i = self.initial_command();
+                if c.law == Law::Pulse {
+                    i = [laws::pulse(m.t, c.pulse_current, c.pulse_period, c.pulse_width); 2];
+                }
+                i
+            }
+            law => {
+                let gains = Gains {
+                    switching: c.switching,
+                    skyhook: c.skyhook_gain,
+                    groundhook: c.groundhook_gain,
+                    alpha: c.hybrid_alpha,
+                };
+                let views = damper_views(model, m, c.feedback_kp, c.feedback_kd);
+                let mut out = [0.0; 2];
+                for k in 0..2 {
+                    let v = &views[k];
+                    let force = desired_force(law, &gains, v);
+                    if !is_dissipative(force, v.rate) {
+                        continue;
+                    }
+                    let damper = &model.dampers[k];
+                    out[k] = if gains.switching == Switching::OnOff && law != Law::Feedback {
+                        if damper.is_controllable() {
+                            c.i_max
+                        } else {
+                            0.0
+                        }
+                    } else {
+                        damper.current_for_force(v.rate, force, c.i_max, damper.thermal.ambient)
+                    };
+                }
+                out
+            }
+        }
+    }
+}
+
+/// What the controller knows about each damper, from the measured sensors.
+pub fn damper_views(model: &Model, m: &Sensors, kp: f64, kd: f64) -> [DamperView; 2] {
+    if model.scenario.model == ModelKind::QuarterCar {
+        let rate = m.dq[0] - m.dq[1];
+        let view = DamperView {
+            rate,
+            lever: 1.0,
+            upper: m.dq[0],
+            lower: m.dq[1],
+            feedback: -(kp * m.q[0] + kd * m.dq[0]),
+        };
+        return [view, DamperView::default()];
+    }
+    let arm = &model.arm;
+    // end-effector deviation and its Jacobian in the hull frame, from the measured joints
+    let pose = arm.pose([0.0, 0.0], 0.0, m.q);
+    let nominal = arm.pose([0.0, 0.0], 0.0, [0.0, 0.0]);
+    let dc = [pose.c[0] - nominal.c[0], pose.c[1] - nominal.c[1]];
+    let j1 = [-pose.c[1], pose.c[0]];
+    let j2 = [-(pose.c[1] - pose.b[1]), pose.c[0] - pose.b[0]];
+    let dc_rate = [
+        j1[0] * m.dq[0] + j2[0] * m.dq[1],
+        j1[1] * m.dq[0] + j2[1] * m.dq[1],
+    ];
+    let f = [kp * dc[0] + kd * dc_rate[0], kp * dc[1] + kd * dc_rate[1]];
+    let tau = [
+        -(j1[0] * f[0] + j1[1] * f[1]),
+        -(j2[0] * f[0] + j2[1] * f[1]),
+    ];
+    let upper = [m.pitch_rate + m.dq[0], m.pitch_rate + m.dq[0] + m.dq[1]];
+    let lower = [m.pitch_rate, m.pitch_rate + m.dq[0]];
+    let mut views = [DamperView::default(); 2];
+    for k in 0..2 {
+        let lever = model.mounts[k].at(m.q[k]).lever;
+        views[k] = DamperView {
+            rate: lever * m.dq[k],
+            lever,
+            upper: upper[k],
+            lower: lower[k],
+            feedback: tau[k],
+        };
+    }
+    views
+}
+
+/// A standard normal number (Box-Muller).
+fn gaussian(rng: &mut Pcg64) -> f64 {
+    let u = |r: &mut Pcg64| ((r.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64);
+    let (a, b) = (u(rng), u(rng));
+    (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
 }

@@ -176,3 +176,51 @@ fn lagged_current(tau: f64, i_eff: f64, i_cmd: f64) -> (f64, f64) {
         (i_cmd, 0.0)
     }
 }
+
+impl Damper {
+    /// Steady force [N] at rod speed `v` [m/s] and coil current `i` [A] at temperature `temp`
+    /// [degC]: the characteristic a controller inverts (Bouc-Wen: its post-yield asymptote
+    /// `c0(u) v + alpha(u) z_max sign(v)`, `z_max = (A / (gamma + beta))^(1/n)`).
+    pub fn steady_force(&self, v: f64, i: f64, temp: f64) -> f64 {
+        let f = self.thermal.viscosity_factor(temp);
+        match &self.kind {
+            DamperKind::None => 0.0,
+            DamperKind::Viscous(c) => c * f * v,
+            DamperKind::Bingham(b) => b.force(v, i, b.fluid.viscosity_40 * f),
+            DamperKind::Maxwell(m) => m.inner.force_exact(v, i, m.inner.fluid.viscosity_40 * f),
+            DamperKind::BoucWen(bw) => {
+                let u = bw.driver_gain * i;
+                let z_max = (bw.a / (bw.gamma + bw.beta)).powf(1.0 / bw.n);
+                bw.scale
+                    * ((bw.c0a + bw.c0b * u) * v
+                        + (bw.alpha_a + bw.alpha_b * u) * z_max * v.signum())
+            }
+        }
+    }
+
+    /// The current in `[0, i_max]` whose steady force at speed `v` comes closest to `force` [N]
+    /// (bisection: the steady force grows with the current). Passive dampers get 0.
+    pub fn current_for_force(&self, v: f64, force: f64, i_max: f64, temp: f64) -> f64 {
+        if !self.is_controllable() || v == 0.0 || force * v <= 0.0 {
+            return 0.0;
+        }
+        let target = force.abs();
+        let at = |i: f64| self.steady_force(v, i, temp).abs();
+        if at(i_max) <= target {
+            return i_max;
+        }
+        if at(0.0) >= target {
+            return 0.0;
+        }
+        let (mut lo, mut hi) = (0.0, i_max);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            if at(mid) < target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+}

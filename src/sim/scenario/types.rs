@@ -444,9 +444,31 @@ pub enum Law {
     /// Constant per-damper currents `current1`, `current2` (also the passive off/on cases).
     #[default]
     Constant,
+    /// Karnopp's skyhook: damp when the absolute rate of the body above the damper and the
+    /// damper's relative rate agree in sign.
+    Skyhook,
+    /// Groundhook: damp the body below the damper (the hull for joint A).
+    Groundhook,
+    /// Blend of skyhook and groundhook forces, `hybrid_alpha` skyhook.
+    Hybrid,
+    /// Clipped feedback on the end-effector deviation `dC`.
+    Feedback,
+    /// Current pulses of `pulse_current`, `pulse_width` long every `pulse_period`.
+    Pulse,
 }
 
-/// `[control]`: the mechatronic controller.
+/// On-off or continuous semi-active laws.
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Switching {
+    /// Full current when the law asks for damping, none otherwise.
+    #[default]
+    OnOff,
+    /// The current that brings the damper force closest to the law's force.
+    Continuous,
+}
+
+/// `[control]`: the mechatronic controller and its sensors.
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Control {
@@ -460,6 +482,38 @@ pub struct Control {
     pub i_max: f64,
     /// Controller sample rate [Hz] (default 1000, range [1, 1e5]).
     pub sample_rate: f64,
+    /// `"on-off"` (default) or `"continuous"` for skyhook, groundhook and hybrid.
+    pub switching: Switching,
+    /// Skyhook damping [N m s/rad for the arm's joints, N s/m for the quarter car] (default 40, range [0, 1e7]).
+    pub skyhook_gain: f64,
+    /// Groundhook damping [same units] (default 40, range [0, 1e7]).
+    pub groundhook_gain: f64,
+    /// Skyhook share of `hybrid` [-] (default 0.5, range [0, 1]).
+    pub hybrid_alpha: f64,
+    /// Stiffness of the `feedback` law on dC [N/m] (default 2000, range [0, 1e8]).
+    pub feedback_kp: f64,
+    /// Damping of the `feedback` law on dC' [N s/m] (default 400, range [0, 1e7]).
+    pub feedback_kd: f64,
+    /// Pulse current of `pulse` [A] (default 2.0, range [0, i_max]).
+    pub pulse_current: f64,
+    /// Pulse period [s] (default 0.1, range (0, 100]).
+    pub pulse_period: f64,
+    /// Pulse width [s] (default 0.05, range [0, pulse_period]).
+    pub pulse_width: f64,
+    /// Standard deviation of the joint-angle sensors' noise [rad] (default 0, range [0, 1]).
+    pub noise_angle: f64,
+    /// Standard deviation of the rate sensors' noise (joint rates, hull gyro) [rad/s] (default 0, range [0, 100]).
+    pub noise_rate: f64,
+    /// Standard deviation of the accelerometer's noise [m/s^2] (default 0, range [0, 1000]).
+    pub noise_accel: f64,
+    /// Standard deviation of the damper force sensors' noise [N] (default 0, range [0, 1e5]).
+    pub noise_force: f64,
+    /// Resolution of the joint encoders [rad] (default 0: ideal, range [0, 0.1]).
+    pub resolution_angle: f64,
+    /// Sensor-to-command delay [s], rounded to whole samples (default 0, range [0, 0.1]).
+    pub delay: f64,
+    /// Seed of the sensor noise (default 1).
+    pub seed: u64,
 }
 
 impl Default for Control {
@@ -470,6 +524,22 @@ impl Default for Control {
             current2: 1.0,
             i_max: 2.0,
             sample_rate: 1000.0,
+            switching: Switching::OnOff,
+            skyhook_gain: 40.0,
+            groundhook_gain: 40.0,
+            hybrid_alpha: 0.5,
+            feedback_kp: 2000.0,
+            feedback_kd: 400.0,
+            pulse_current: 2.0,
+            pulse_period: 0.1,
+            pulse_width: 0.05,
+            noise_angle: 0.0,
+            noise_rate: 0.0,
+            noise_accel: 0.0,
+            noise_force: 0.0,
+            resolution_angle: 0.0,
+            delay: 0.0,
+            seed: 1,
         }
     }
 }

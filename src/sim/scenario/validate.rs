@@ -367,6 +367,50 @@ fn validate_control(c: &Control) -> SimResult<()> {
         "A (0 to control.i_max)",
     )?;
     within("control.sample_rate", c.sample_rate, 1.0, 1e5, "Hz")?;
+    within(
+        "control.skyhook_gain",
+        c.skyhook_gain,
+        0.0,
+        1e7,
+        "N m s/rad or N s/m",
+    )?;
+    within(
+        "control.groundhook_gain",
+        c.groundhook_gain,
+        0.0,
+        1e7,
+        "N m s/rad or N s/m",
+    )?;
+    within("control.hybrid_alpha", c.hybrid_alpha, 0.0, 1.0, "")?;
+    within("control.feedback_kp", c.feedback_kp, 0.0, 1e8, "N/m")?;
+    within("control.feedback_kd", c.feedback_kd, 0.0, 1e7, "N s/m")?;
+    within(
+        "control.pulse_current",
+        c.pulse_current,
+        0.0,
+        c.i_max,
+        "A (0 to control.i_max)",
+    )?;
+    pos("control.pulse_period", c.pulse_period, 100.0, "s")?;
+    within(
+        "control.pulse_width",
+        c.pulse_width,
+        0.0,
+        c.pulse_period,
+        "s (0 to control.pulse_period)",
+    )?;
+    within("control.noise_angle", c.noise_angle, 0.0, 1.0, "rad")?;
+    within("control.noise_rate", c.noise_rate, 0.0, 100.0, "rad/s")?;
+    within("control.noise_accel", c.noise_accel, 0.0, 1000.0, "m/s^2")?;
+    within("control.noise_force", c.noise_force, 0.0, 1e5, "N")?;
+    within(
+        "control.resolution_angle",
+        c.resolution_angle,
+        0.0,
+        0.1,
+        "rad",
+    )?;
+    within("control.delay", c.delay, 0.0, 0.1, "s")?;
     Ok(())
 }
 

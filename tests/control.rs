@@ -1,0 +1,159 @@
+//! Control laws (MODEL.md section 7): each law alone, in closed loop, and passivity.
+
+mod common;
+use mrarm::sim::control::laws::{desired_force, is_dissipative, pulse, DamperView, Gains};
+use mrarm::sim::run::run;
+use mrarm::sim::scenario::{Law, Switching};
+use mrarm::sim::Simulation;
+
+const G: Gains = Gains {
+    switching: Switching::Continuous,
+    skyhook: 40.0,
+    groundhook: 30.0,
+    alpha: 0.25,
+};
+
+fn view(rate: f64, upper: f64, lower: f64) -> DamperView {
+    DamperView {
+        rate,
+        lever: 0.2,
+        upper,
+        lower,
+        feedback: 0.0,
+    }
+}
+
+#[test]
+fn skyhook_damps_only_when_absolute_and_relative_rates_agree() {
+    // Karnopp: F = c_sky * upper / lever when upper and the damper's rate agree in sign
+    assert!(
+        (desired_force(Law::Skyhook, &G, &view(0.1, 0.5, 0.2)) - 40.0 * 0.5 / 0.2).abs() < 1e-12
+    );
+    assert_eq!(desired_force(Law::Skyhook, &G, &view(-0.1, 0.5, 0.2)), 0.0);
+    assert!((desired_force(Law::Skyhook, &G, &view(-0.1, -0.5, 0.2)) + 100.0).abs() < 1e-12);
+}
+
+#[test]
+fn groundhook_damps_the_body_below() {
+    // the damper pushes the lower body with +R lever: R = -c_gnd * lower / lever when that opposes it
+    assert!(
+        (desired_force(Law::Groundhook, &G, &view(0.1, 0.0, -0.4)) - 30.0 * 0.4 / 0.2).abs()
+            < 1e-12
+    );
+    assert_eq!(
+        desired_force(Law::Groundhook, &G, &view(0.1, 0.0, 0.4)),
+        0.0
+    );
+}
+
+#[test]
+fn hybrid_blends_skyhook_and_groundhook() {
+    let v = view(0.1, 0.5, -0.4);
+    let sky = desired_force(Law::Skyhook, &G, &v);
+    let gnd = desired_force(Law::Groundhook, &G, &v);
+    assert!((desired_force(Law::Hybrid, &G, &v) - (0.25 * sky + 0.75 * gnd)).abs() < 1e-12);
+}
+
+#[test]
+fn feedback_asks_for_the_force_that_cancels_the_deviation_and_is_clipped_when_not_dissipative() {
+    // the law wants -2 N m on the joint; tau = -R lever gives R = 10 N
+    let v = DamperView {
+        feedback: -2.0,
+        ..view(0.05, 0.0, 0.0)
+    };
+    let f = desired_force(Law::Feedback, &G, &v);
+    assert!((f - 10.0).abs() < 1e-12);
+    assert!(is_dissipative(f, 0.05));
+    assert!(
+        !is_dissipative(f, -0.05),
+        "a force along the motion would add energy"
+    );
+}
+
+#[test]
+fn pulse_law_makes_pulses_of_the_set_width_and_period() {
+    let on: usize = (0..1000)
+        .filter(|k| pulse((*k as f64 + 0.5) * 1e-3, 2.0, 0.1, 0.03) > 0.0)
+        .count();
+    assert_eq!(on, 300);
+    assert_eq!(pulse(0.105, 2.0, 0.1, 0.03), 2.0);
+    assert_eq!(pulse(0.135, 2.0, 0.1, 0.03), 0.0);
+}
+
+#[test]
+fn every_law_keeps_currents_in_range_and_dampers_dissipative() {
+    for law in [
+        "constant",
+        "skyhook",
+        "groundhook",
+        "hybrid",
+        "feedback",
+        "pulse",
+    ] {
+        for switching in ["on-off", "continuous"] {
+            let l = format!("control.law={law}");
+            let s = format!("control.switching={switching}");
+            let model = common::preset_model(
+                "default",
+                &[&l, &s, "control.noise_rate=0.01", "control.delay=0.002"],
+            );
+            let r = run(model, true, &mut |_| {}).unwrap();
+            let mut last = [0.0; 2];
+            for x in &r.samples {
+                for k in 0..2 {
+                    assert!(
+                        x.i[k] >= -1e-12 && x.i[k] <= 2.0 + 1e-12,
+                        "{law}: current {}",
+                        x.i[k]
+                    );
+                    // the energy absorbed never decreases: the damper never gives energy back
+                    assert!(
+                        x.energy[k] >= last[k] - 1e-12,
+                        "{law}/{switching}: damper {} returned energy",
+                        k + 1
+                    );
+                    last[k] = x.energy[k];
+                }
+            }
+            assert!(r.summary.energy_1 > 0.0);
+        }
+    }
+}
+
+#[test]
+fn skyhook_switches_in_closed_loop() {
+    let model = common::preset_model("default", &["control.law=skyhook", "sim.duration=4"]);
+    let r = run(model, true, &mut |_| {}).unwrap();
+    let on = r.samples.iter().filter(|s| s.i[0] > 1.9).count();
+    let off = r.samples.iter().filter(|s| s.i[0] < 0.1).count();
+    assert!(on > 50 && off > 50, "on {on}, off {off} samples");
+}
+
+#[test]
+fn feedback_beats_passive_off_on_the_default_bump() {
+    let rms = |o: &[&str]| {
+        run(common::preset_model("default", o), false, &mut |_| {})
+            .unwrap()
+            .summary
+            .rms_d_c
+    };
+    let off = rms(&["control.current1=0", "control.current2=0"]);
+    let fb = rms(&["control.law=feedback"]);
+    assert!(fb < 0.6 * off, "feedback {fb} m vs passive off {off} m");
+}
+
+#[test]
+fn sensor_delay_shifts_the_command_by_whole_samples() {
+    let run_with = |delay: &str| {
+        let d = format!("control.delay={delay}");
+        let mut sim = Simulation::new(common::preset_model(
+            "default",
+            &["control.law=skyhook", &d, "sim.output_rate=1000"],
+        ));
+        let mut i = vec![];
+        sim.advance(3.0, &mut |s| i.push(s.i[0])).unwrap();
+        i
+    };
+    let (now, late) = (run_with("0"), run_with("0.01"));
+    assert_ne!(now, late);
+}
