@@ -2,6 +2,7 @@
 
 mod damper;
 mod files;
+mod laws;
 mod presets;
 mod simulate;
 pub mod table;
@@ -26,6 +27,8 @@ pub enum Command {
     Damper(damper::DamperArgs),
     /// List the presets.
     Presets,
+    /// Compare every control law with passive-off and passive-on on three bumps (Markdown).
+    Laws(laws::LawsArgs),
 }
 
 /// Runs the command line; returns the process exit code.
@@ -34,6 +37,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Simulate(a)) => simulate::run(&a),
         Some(Command::Damper(a)) => damper::run(&a),
         Some(Command::Presets) => presets::run(),
+        Some(Command::Laws(a)) => laws::run_laws(&a),
         None => {
             use clap::CommandFactory;
             let _ = Cli::command().print_help();
