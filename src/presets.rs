@@ -35,6 +35,10 @@ pub const PRESETS: &[Preset] = &[
         text: include_str!("../assets/presets/viscous-baseline.toml"),
     },
     Preset {
+        name: "quarter-car",
+        text: include_str!("../assets/presets/quarter-car.toml"),
+    },
+    Preset {
         name: "rough-road",
         text: include_str!("../assets/presets/rough-road.toml"),
     },

@@ -16,20 +16,56 @@ pub struct LawsArgs {
 /// The cases: a name and the overrides that make it.
 const CASES: &[(&str, &[&str])] = &[
     ("6 cm step at 0.6 m/s (default)", &[]),
-    ("4 cm step at 1.2 m/s", &["terrain.height=0.04", "chassis.speed=1.2", "sim.duration=6"]),
+    (
+        "4 cm step at 1.2 m/s",
+        &["terrain.height=0.04", "chassis.speed=1.2", "sim.duration=6"],
+    ),
     (
         "three 3 cm steps, 1.1 m apart, at 0.9 m/s",
-        &["terrain.profile=steps", "terrain.height=0.03", "terrain.count=3", "terrain.spacing=1.1", "chassis.speed=0.9"],
+        &[
+            "terrain.profile=steps",
+            "terrain.height=0.03",
+            "terrain.count=3",
+            "terrain.spacing=1.1",
+            "chassis.speed=0.9",
+        ],
     ),
 ];
 
 /// The laws: a name and the overrides that select them.
 const LAWS: &[(&str, &[&str])] = &[
-    ("passive off (0 A)", &["control.law=constant", "control.current1=0", "control.current2=0"]),
-    ("passive on (2 A)", &["control.law=constant", "control.current1=2", "control.current2=2"]),
-    ("constant 1 A", &["control.law=constant", "control.current1=1", "control.current2=1"]),
-    ("skyhook on-off", &["control.law=skyhook", "control.switching=on-off"]),
-    ("skyhook continuous", &["control.law=skyhook", "control.switching=continuous"]),
+    (
+        "passive off (0 A)",
+        &[
+            "control.law=constant",
+            "control.current1=0",
+            "control.current2=0",
+        ],
+    ),
+    (
+        "passive on (2 A)",
+        &[
+            "control.law=constant",
+            "control.current1=2",
+            "control.current2=2",
+        ],
+    ),
+    (
+        "constant 1 A",
+        &[
+            "control.law=constant",
+            "control.current1=1",
+            "control.current2=1",
+        ],
+    ),
+    (
+        "skyhook on-off",
+        &["control.law=skyhook", "control.switching=on-off"],
+    ),
+    (
+        "skyhook continuous",
+        &["control.law=skyhook", "control.switching=continuous"],
+    ),
     ("groundhook on-off", &["control.law=groundhook"]),
     ("hybrid on-off", &["control.law=hybrid"]),
     ("feedback on dC", &["control.law=feedback"]),
@@ -45,7 +81,11 @@ pub fn run_laws(a: &LawsArgs) -> SimResult<()> {
         println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
         let mut results = vec![];
         for (law, law_o) in LAWS {
-            let o: Vec<String> = case_o.iter().chain(law_o.iter()).map(|s| s.to_string()).collect();
+            let o: Vec<String> = case_o
+                .iter()
+                .chain(law_o.iter())
+                .map(|s| s.to_string())
+                .collect();
             let r = run(load_model(&a.scenario, &o)?, false, &mut |_| {})?;
             results.push((law, r.summary));
         }

@@ -30,7 +30,8 @@ pub struct SimulateArgs {
 /// Runs the scenario and writes what was asked for.
 pub fn run(a: &SimulateArgs) -> SimResult<()> {
     let model = load_model(&a.scenario, &a.set)?;
-    let stations = model.chassis.stations.len();
+    let columns = Sample::columns_of(&model);
+    let view = model.clone();
     let show_progress = std::io::stderr().is_terminal() && model.scenario.sim.duration >= 60.0;
     let result = sim_run::run(model, a.out.is_some(), &mut |f| {
         if show_progress {
@@ -41,7 +42,10 @@ pub fn run(a: &SimulateArgs) -> SimResult<()> {
         }
     })?;
     if let Some(path) = &a.out {
-        write_file(path, &csv_text(&result.samples, stations))?;
+        write_file(
+            path,
+            &csv_text(&columns, result.samples.iter().map(|x| x.values_of(&view))),
+        )?;
     }
     if let Some(path) = &a.summary {
         let json = serde_json::to_string_pretty(&result.summary).unwrap_or_default();
@@ -53,12 +57,11 @@ pub fn run(a: &SimulateArgs) -> SimResult<()> {
     Ok(())
 }
 
-/// The CSV text of a run: a header, then one row per sample.
-pub fn csv_text(samples: &[Sample], stations: usize) -> String {
-    let mut s = Sample::columns(stations).join(",");
+/// CSV text: a header, then one row per value vector.
+pub fn csv_text(columns: &[String], rows: impl Iterator<Item = Vec<f64>>) -> String {
+    let mut s = columns.join(",");
     s.push('\n');
-    for x in samples {
-        let values = x.values();
+    for values in rows {
         for (i, v) in values.iter().enumerate() {
             if i > 0 {
                 s.push(',');
@@ -72,6 +75,38 @@ pub fn csv_text(samples: &[Sample], stations: usize) -> String {
 
 /// The summary as a readable table.
 pub fn summary_table(s: &Summary) -> String {
+    if let Some(a) = s.rms_body_acc {
+        let rows = vec![
+            (
+                "rms body acceleration".to_string(),
+                num(a),
+                "m/s^2  (sprung mass)".to_string(),
+            ),
+            (
+                "F_zef".into(),
+                num(s.f_zef.unwrap_or(0.0)),
+                "N  (tyre load fluctuation, eq. 1)".into(),
+            ),
+            (
+                "F_z,ref".into(),
+                num(s.f_z_ref),
+                "N  (static tyre load)".into(),
+            ),
+            (
+                "peak R".into(),
+                num(s.peak_r1),
+                "N  (suspension damper)".into(),
+            ),
+            ("energy".into(), num(s.energy_1), "J  (absorbed)".into()),
+            ("coil power".into(), num(s.coil_power), "W  (mean)".into()),
+            (
+                "samples".into(),
+                s.samples.to_string(),
+                format!("over {} s, dt = {} s", num(s.duration), num(s.dt)),
+            ),
+        ];
+        return format_table(&s.name, &rows);
+    }
     let mm = |v: f64| num(v * 1000.0);
     let mut rows = vec![
         (

@@ -66,12 +66,17 @@ pub struct Summary {
     pub samples: usize,
     /// Largest integration step used [s].
     pub dt: f64,
+    /// Quarter car: RMS acceleration of the sprung mass [m/s^2]; absent for the robot.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub rms_body_acc: Option<f64>,
 }
 
 /// Running sums behind a [`Summary`].
 #[derive(Clone, Debug)]
 pub struct Metrics {
     n: usize,
+    quarter: bool,
+    sum_acc2: f64,
     band: f64,
     f_ref: f64,
     f_ref_i: [f64; MAX_WHEELS],
@@ -91,15 +96,16 @@ pub struct Metrics {
 impl Metrics {
     /// Empty accumulator for a model.
     pub fn new(model: &Model) -> Metrics {
-        let ch = &model.chassis;
+        let loads = model.static_loads();
         let mut f_ref_i = [0.0; MAX_WHEELS];
-        f_ref_i[..ch.stations.len()].copy_from_slice(&ch.contact_static);
+        f_ref_i[..loads.len()].copy_from_slice(&loads);
         Metrics {
             n: 0,
             band: model.scenario.sim.settle_band,
-            f_ref: ch.static_load(),
+            f_ref: loads.iter().sum(),
             f_ref_i,
-            stations: ch.stations.len(),
+            stations: loads.len(),
+            quarter: model.quarter_car.is_some(),
             has_chassis: model.motion.is_none(),
             coil_resistance: [
                 if model.dampers[0].is_controllable() {
@@ -118,6 +124,7 @@ impl Metrics {
                 dt: model.dt,
                 ..Summary::default()
             },
+            sum_acc2: 0.0,
             sum_b2: 0.0,
             sum_c2: 0.0,
             sum_cz2: 0.0,
@@ -131,6 +138,7 @@ impl Metrics {
     /// Adds one output sample.
     pub fn add(&mut self, x: &Sample) {
         self.n += 1;
+        self.sum_acc2 += x.body_acc * x.body_acc;
         let s = &mut self.s;
         let (b, c) = (x.d_b_abs(), x.d_c_abs());
         self.sum_b2 += b * b;
@@ -181,6 +189,7 @@ impl Metrics {
         s.rms_r1 = (self.sum_r2[0] / n).sqrt();
         s.rms_r2 = (self.sum_r2[1] / n).sqrt();
         s.coil_power = self.sum_power / n;
+        s.rms_body_acc = self.quarter.then(|| (self.sum_acc2 / n).sqrt());
         s
     }
 }

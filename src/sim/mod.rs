@@ -28,6 +28,7 @@ pub mod model;
 pub mod motion;
 pub mod mount;
 pub mod outputs;
+pub mod quarter_car;
 pub mod rhs;
 pub mod road;
 pub mod run;

@@ -8,6 +8,7 @@ use crate::sim::damper::{Damper, DamperKind};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::motion::Motion;
 use crate::sim::mount::Mount;
+use crate::sim::quarter_car::QuarterCarModel;
 use crate::sim::road::Road;
 use crate::sim::scenario::{Coupling, ModelKind, Scenario};
 use crate::sim::state::{Layout, State, MAX_STATES};
@@ -32,6 +33,8 @@ pub struct Model {
     pub chassis: ChassisModel,
     /// Measured base motion that replaces the chassis model, when the scenario names one.
     pub motion: Option<Motion>,
+    /// The two-mass oscillator, when `model = "quarter-car"` (then chassis and arm are unused).
+    pub quarter_car: Option<QuarterCarModel>,
     /// The arm.
     pub arm: ArmModel,
     /// Damper mountings at A and at B.
@@ -55,17 +58,22 @@ pub struct Model {
 impl Model {
     /// Builds the model of a validated scenario; `read` resolves the files it names.
     pub fn build(s: &Scenario, read: ReadFile) -> SimResult<Model> {
-        if s.model == ModelKind::QuarterCar {
-            return Err(SimError::invalid(
-                "model",
-                "\"quarter-car\"",
-                "\"robot\" (the two-mass oscillator is not part of this build)",
-            ));
-        }
-        let dampers = [
-            Damper::from_config(&s.damper1),
-            Damper::from_config(&s.damper2),
-        ];
+        let quarter = s.model == ModelKind::QuarterCar;
+        let none = crate::sim::scenario::DamperConfig {
+            model: crate::sim::scenario::DamperModel::None,
+            ..Default::default()
+        };
+        let dampers = if quarter {
+            [
+                Damper::from_config(&s.quarter_car.damper),
+                Damper::from_config(&none),
+            ]
+        } else {
+            [
+                Damper::from_config(&s.damper1),
+                Damper::from_config(&s.damper2),
+            ]
+        };
         let mounts = [
             Mount::from_config(&s.damper1),
             Mount::from_config(&s.damper2),
@@ -82,7 +90,11 @@ impl Model {
             Some(path) => Some(Motion::parse(&read(path)?, path, s.sim.duration)?),
             None => None,
         };
-        let wheels = if motion.is_none() { c.wheel_x.len() } else { 0 };
+        let wheels = if motion.is_none() && !quarter {
+            c.wheel_x.len()
+        } else {
+            0
+        };
         let lo = c.wheel_x.iter().cloned().fold(f64::MAX, f64::min) - 1.0;
         let hi =
             c.wheel_x.iter().cloned().fold(f64::MIN, f64::max) + c.speed * s.sim.duration + 1.0;
@@ -92,6 +104,7 @@ impl Model {
             layout: Layout::new(wheels),
             chassis,
             motion,
+            quarter_car: quarter.then(|| QuarterCarModel::from_config(&s.quarter_car)),
             arm,
             mounts,
             dampers,
@@ -116,7 +129,9 @@ impl Model {
     /// parts (wheels; each damper in its stiffest regime), estimated at the nominal pose.
     pub fn fastest_rates(&self) -> (f64, f64) {
         let (mut omega, mut lambda): (f64, f64) = (0.0, 0.0);
-        if self.motion.is_none() {
+        if let Some(q) = &self.quarter_car {
+            omega = omega.max(((q.k + q.k_t) / q.m_u).sqrt());
+        } else if self.motion.is_none() {
             let ch = &self.chassis;
             omega = omega.max(((ch.k_s + ch.k_t) / ch.wheel_mass).sqrt());
             lambda = lambda.max((ch.c_s + ch.c_t) / ch.wheel_mass);
@@ -126,7 +141,11 @@ impl Model {
         let inertia = [m[0] - m[1] * m[1] / m[2], m[2] - m[1] * m[1] / m[0]];
         for k in 0..2 {
             let i_max = self.controller.max_current(k);
-            let lever2 = self.mounts[k].at(0.0).lever.powi(2);
+            let (lever2, inertia_k) = match &self.quarter_car {
+                // a straight damper between the two masses: lever 1, the reduced mass
+                Some(q) => (1.0, q.m_s * q.m_u / (q.m_s + q.m_u)),
+                None => (self.mounts[k].at(0.0).lever.powi(2), inertia[k]),
+            };
             let d = &self.dampers[k];
             // viscosity may fall by up to this factor as the damper warms
             let hot = 1.0
@@ -135,7 +154,7 @@ impl Model {
                     .max(1e-3);
             let (rate, w) = match &d.kind {
                 DamperKind::None | DamperKind::BoucWen(_) => (0.0, 0.0),
-                DamperKind::Viscous(c) => (c * hot * lever2 / inertia[k], 0.0),
+                DamperKind::Viscous(c) => (c * hot * lever2 / inertia_k, 0.0),
                 DamperKind::Bingham(b) => {
                     let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
                     let tau = b.fluid.yield_stress(b.field(i_max));
@@ -153,8 +172,7 @@ impl Model {
                     let rate = mx.series_stiffness / mx.inner.viscous_coefficient(eta);
                     (
                         rate,
-                        ((mx.series_stiffness + mx.parallel_stiffness) * lever2 / inertia[k])
-                            .sqrt(),
+                        ((mx.series_stiffness + mx.parallel_stiffness) * lever2 / inertia_k).sqrt(),
                     )
                 }
             };
@@ -220,6 +238,14 @@ impl Model {
             y,
             command,
             samples: 0,
+        }
+    }
+
+    /// Static contact load of each station [N] (the tyre's for the quarter car).
+    pub fn static_loads(&self) -> Vec<f64> {
+        match &self.quarter_car {
+            Some(q) => vec![q.static_load],
+            None => self.chassis.contact_static.clone(),
         }
     }
 

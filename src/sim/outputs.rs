@@ -54,7 +54,16 @@ pub struct Sample {
     pub dq: [f64; 2],
     /// Acceleration of C in the hull frame (x along, z normal) [m/s^2].
     pub acc_c: [f64; 2],
+    /// Quarter car: acceleration of the sprung mass [m/s^2].
+    pub body_acc: f64,
 }
+
+/// CSV columns of the quarter car: time, road x and height under the wheel centre, sprung and
+/// unsprung displacement, sprung acceleration, damper force, current, temperature, tyre load,
+/// absorbed energy.
+pub const QUARTER_CAR_COLUMNS: &[&str] = &[
+    "t", "x", "z_road", "z_s", "z_u", "a_s", "R", "I", "T", "F_z", "E",
+];
 
 impl Sample {
     /// Evaluates the outputs of `state` (one right-hand-side evaluation).
@@ -76,7 +85,11 @@ impl Sample {
             let (dx, dz) = (w[0] - n[0], w[1] - n[1]);
             [c * dx + s * dz, -s * dx + c * dz]
         };
-        let n = model.chassis.stations.len();
+        let n = if model.quarter_car.is_some() {
+            1
+        } else {
+            model.chassis.stations.len()
+        };
         let lay = &model.layout;
         // C'' = A'' + l1 (p1'' n1 - p1'^2 e1) + l2 (p2'' n2 - p2'^2 e2)
         let (w1, w2) = (b.dtheta + p.dq[0], b.dtheta + p.dq[0] + p.dq[1]);
@@ -106,8 +119,16 @@ impl Sample {
             dq: p.dq,
             damper_rate: p.damper_rate,
             acc_c: [c * acc[0] + s * acc[1], -s * acc[0] + c * acc[1]],
+            body_acc: p.ddq[0],
             ..Sample::default()
         };
+        if model.quarter_car.is_some() {
+            out.b = [0.0; 2];
+            out.c = [0.0; 2];
+            out.d_b = [0.0; 2];
+            out.d_c = [0.0; 2];
+            out.acc_c = [0.0; 2];
+        }
         for k in 0..2 {
             let r = p.damper[k].force;
             out.r[k] = r;
@@ -128,6 +149,35 @@ impl Sample {
     /// Magnitude of `dC` [m].
     pub fn d_c_abs(&self) -> f64 {
         self.d_c[0].hypot(self.d_c[1])
+    }
+
+    /// The CSV column names of a model: MODEL.md section 12 for the robot, the two-mass
+    /// oscillator's own for the quarter car.
+    pub fn columns_of(model: &Model) -> Vec<String> {
+        if model.quarter_car.is_some() {
+            return QUARTER_CAR_COLUMNS.iter().map(|s| s.to_string()).collect();
+        }
+        Sample::columns(model.chassis.stations.len())
+    }
+
+    /// The values in the order of [`Sample::columns_of`].
+    pub fn values_of(&self, model: &Model) -> Vec<f64> {
+        if model.quarter_car.is_some() {
+            return vec![
+                self.t,
+                self.x_a,
+                self.z_a,
+                self.q[0],
+                self.q[1],
+                self.body_acc,
+                self.r[0],
+                self.i[0],
+                self.temperature[0],
+                self.f_z,
+                self.energy[0],
+            ];
+        }
+        self.values()
     }
 
     /// The CSV column names for `stations` road-wheel stations (MODEL.md section 12, then extras).

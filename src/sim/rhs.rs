@@ -45,6 +45,9 @@ pub fn rhs(
     dy: &mut [f64; MAX_STATES],
     p: &mut Probe,
 ) {
+    if let Some(qc) = &model.quarter_car {
+        return crate::sim::quarter_car::rhs(model, qc, t, y, cmd, dy, p);
+    }
     let lay = &model.layout;
     let ch = &model.chassis;
     let [ax, az] = ch.hinge;

@@ -1,0 +1,122 @@
+//! The two-mass oscillator of paper Fig. 3 (MODEL.md section 8): a sprung mass on a suspension
+//! (spring `k` and any damper model) over an unsprung mass on a tyre/track spring `k_t` that can
+//! only push, driven by the road profile under a wheel of `chassis.wheel_radius` at
+//! `chassis.speed`. States: `z_s, z_u, z_s', z_u'` (deviations from static equilibrium) in the
+//! layout's arm block, the damper in damper slot 1.
+//!
+//! `m_s z_s'' = -k (z_s - z_u) - R`, `m_u z_u'' = k (z_s - z_u) + R + (F_t - W)`, with the
+//! damper's extension `x = z_s - z_u`, `F_t = max(0, W + k_t (z_r - z_u))`, `W = (m_s + m_u) g`.
+//! Its linear transmissibility is `Z_s/Z_r = k_t (c s + k) / (m_s m_u s^4 + (m_s+m_u) c s^3 +
+//! (m_s (k+k_t) + m_u k) s^2 + c k_t s + k k_t)`.
+
+use crate::sim::arm::G;
+use crate::sim::damper::DAMPER_SLOTS;
+use crate::sim::model::Model;
+use crate::sim::rhs::Probe;
+use crate::sim::scenario::QuarterCar;
+use crate::sim::state::MAX_STATES;
+
+/// Constant parameters of the two-mass oscillator.
+#[derive(Clone, Debug, PartialEq)]
+pub struct QuarterCarModel {
+    /// Sprung mass [kg].
+    pub m_s: f64,
+    /// Unsprung mass [kg].
+    pub m_u: f64,
+    /// Suspension stiffness [N/m].
+    pub k: f64,
+    /// Tyre/track stiffness [N/m].
+    pub k_t: f64,
+    /// Static tyre load `W` [N].
+    pub static_load: f64,
+}
+
+impl QuarterCarModel {
+    /// From the `[quarter_car]` table.
+    pub fn from_config(q: &QuarterCar) -> QuarterCarModel {
+        QuarterCarModel {
+            m_s: q.sprung_mass,
+            m_u: q.unsprung_mass,
+            k: q.stiffness,
+            k_t: q.tyre_stiffness,
+            static_load: (q.sprung_mass + q.unsprung_mass) * G,
+        }
+    }
+
+    /// The closed-form transmissibility `|Z_s / Z_r|` and its phase [deg] at `f` [Hz] for a
+    /// linear suspension damping `c` [N s/m].
+    pub fn transmissibility(&self, c: f64, f: f64) -> (f64, f64) {
+        let w = std::f64::consts::TAU * f;
+        let (ms, mu, k, kt) = (self.m_s, self.m_u, self.k, self.k_t);
+        // s = j w: s^2 = -w^2, s^3 = -j w^3, s^4 = w^4
+        let num = (k * kt, c * kt * w);
+        let den = (
+            ms * mu * w.powi(4) - (ms * (k + kt) + mu * k) * w * w + k * kt,
+            -(ms + mu) * c * w.powi(3) + c * kt * w,
+        );
+        let mag = (num.0.hypot(num.1)) / den.0.hypot(den.1);
+        let phase = (num.1.atan2(num.0) - den.1.atan2(den.0)).to_degrees();
+        (mag, wrap_deg(phase))
+    }
+}
+
+/// Wraps an angle to (-180, 180] degrees.
+pub fn wrap_deg(a: f64) -> f64 {
+    let mut a = a % 360.0;
+    if a > 180.0 {
+        a -= 360.0;
+    }
+    if a <= -180.0 {
+        a += 360.0;
+    }
+    a
+}
+
+/// Right-hand side of the two-mass oscillator.
+pub fn rhs(
+    model: &Model,
+    qc: &QuarterCarModel,
+    t: f64,
+    y: &[f64; MAX_STATES],
+    cmd: [f64; 2],
+    dy: &mut [f64; MAX_STATES],
+    p: &mut Probe,
+) {
+    let lay = &model.layout;
+    let o = lay.arm;
+    let (zs, zu, dzs, dzu) = (y[o], y[o + 1], y[o + 2], y[o + 3]);
+    let speed = model.chassis.speed;
+    let x = speed * t;
+    let (zr, slope) = model.road.envelope(x, model.chassis.wheel_radius);
+    let tyre = (qc.static_load + qc.k_t * (zr - zu)).max(0.0);
+    let d = lay.damper[0];
+    let (s, ds) = (&y[d..d + DAMPER_SLOTS], &mut dy[d..d + DAMPER_SLOTS]);
+    let damper = &model.dampers[0];
+    let out = damper.eval(zs - zu, dzs - dzu, cmd[0], s, ds);
+    let r = out.force - damper.rest_force();
+    let spring = qc.k * (zs - zu);
+    let ddzs = (-spring - r) / qc.m_s;
+    let ddzu = (spring + r + tyre - qc.static_load) / qc.m_u;
+    dy[o] = dzs;
+    dy[o + 1] = dzu;
+    dy[o + 2] = ddzs;
+    dy[o + 3] = ddzu;
+    let d2 = lay.damper[1];
+    dy[d2..d2 + DAMPER_SLOTS].fill(0.0);
+    p.q = [zs, zu];
+    p.dq = [dzs, dzu];
+    p.ddq = [ddzs, ddzu];
+    p.contact[0] = tyre;
+    p.damper[0] = out;
+    p.damper[1] = Default::default();
+    p.damper_rate = [dzs - dzu, 0.0];
+    p.x_hull = x;
+    p.z_hull = zs;
+    p.base = crate::sim::motion::BaseMotion {
+        x,
+        z: zr,
+        vz: slope * speed,
+        vx: speed,
+        ..Default::default()
+    };
+}
