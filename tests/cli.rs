@@ -63,7 +63,12 @@ fn every_preset_runs_and_writes_the_documented_outputs() {
         );
         let csv = std::fs::read_to_string(csv).unwrap();
         let header = csv.lines().next().unwrap();
-        assert!(header.starts_with(COLUMNS), "{name}: header {header}");
+        let quarter = name == "quarter-car";
+        if quarter {
+            assert_eq!(header, "t,x,z_road,z_s,z_u,a_s,R,I,T,F_z,E");
+        } else {
+            assert!(header.starts_with(COLUMNS), "{name}: header {header}");
+        }
         let width = header.split(',').count();
         let rows: Vec<&str> = csv.lines().skip(1).collect();
         assert!(rows.len() > 100, "{name}: {} rows", rows.len());
@@ -79,6 +84,10 @@ fn every_preset_runs_and_writes_the_documented_outputs() {
             serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
         for m in METRICS {
             assert!(summary.get(m).is_some(), "{name}: summary lacks {m}");
+        }
+        if quarter {
+            assert!(summary["rms_body_acc"].as_f64().unwrap() > 0.1);
+            continue;
         }
         let rms = summary["rms_dC"].as_f64().unwrap();
         assert!(rms > 0.0 && rms < 0.2, "{name}: rms_dC {rms} m");
