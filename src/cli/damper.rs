@@ -20,6 +20,9 @@ pub struct DamperArgs {
     /// Coil current [A] (default 0).
     #[arg(long, conflicts_with = "voltage")]
     pub current: Option<f64>,
+    /// Several coil currents [A], comma-separated: one loop each, in one CSV with a `current` column.
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["current", "voltage"])]
+    pub currents: Vec<f64>,
     /// Command voltage [V] (bouc-wen only; converted with the damper's driver gain).
     #[arg(long)]
     pub voltage: Option<f64>,
@@ -132,6 +135,35 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
         current,
         points_per_cycle: 400,
     };
+    if !a.currents.is_empty() {
+        let mut csv = String::from("current,t,x,v,F\n");
+        let mut rows = vec![];
+        for &i in &a.currents {
+            if !(i.is_finite() && (0.0..=100.0).contains(&i)) {
+                return Err(SimError::invalid(
+                    "--currents",
+                    i,
+                    "each 0 <= value <= 100 A",
+                ));
+            }
+            let points = stroke_test(&damper, &StrokeTest { current: i, ..test });
+            for p in &points {
+                let _ = writeln!(csv, "{i},{},{},{},{}", p.t, p.x, p.v, p.f);
+            }
+            let fmax = points.iter().map(|p| p.f.abs()).fold(0.0, f64::max);
+            rows.push((format!("{i} A"), num(fmax), "N peak".to_string()));
+        }
+        return match &a.out {
+            Some(path) => write_file(path, &csv),
+            None => {
+                print!(
+                    "{}",
+                    format_table("stroke tests (write the loops with --out loops.csv)", &rows)
+                );
+                Ok(())
+            }
+        };
+    }
     let points = stroke_test(&damper, &test);
     match &a.out {
         Some(path) => write_file(path, &loop_csv(&points)),

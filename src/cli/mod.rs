@@ -2,9 +2,11 @@
 
 mod damper;
 mod files;
+mod fluid;
 mod laws;
 mod presets;
 mod simulate;
+mod sweep;
 pub mod table;
 
 use clap::{Parser, Subcommand};
@@ -27,6 +29,10 @@ pub enum Command {
     Damper(damper::DamperArgs),
     /// List the presets.
     Presets,
+    /// A grid over scenario keys, in parallel, any metrics out.
+    Sweep(sweep::SweepArgs),
+    /// The yield stress of an MR fluid against the field (paper Fig. 8).
+    Fluid(fluid::FluidArgs),
     /// Compare every control law with passive-off and passive-on on three bumps (Markdown).
     Laws(laws::LawsArgs),
 }
@@ -38,6 +44,8 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Damper(a)) => damper::run(&a),
         Some(Command::Presets) => presets::run(),
         Some(Command::Laws(a)) => laws::run_laws(&a),
+        Some(Command::Fluid(a)) => fluid::run(&a),
+        Some(Command::Sweep(a)) => sweep::run(&a),
         None => {
             use clap::CommandFactory;
             let _ = Cli::command().print_help();

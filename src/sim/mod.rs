@@ -36,6 +36,7 @@ pub mod scenario;
 pub mod spline;
 pub mod state;
 pub mod stroke;
+pub mod sweep;
 pub mod table_csv;
 
 pub use error::{SimError, SimResult};

@@ -1,0 +1,45 @@
+//! A 20 x 20 sweep of five-second runs of the default preset (terrain.height x control.current1),
+//! in parallel on all cores, as `mrarm sweep` runs it. The baseline in the same process is the
+//! same grid on one thread.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use mrarm::presets;
+use mrarm::sim::sweep::{grid, run_point, Axis};
+use mrarm::sim::Scenario;
+use rayon::prelude::*;
+
+fn bench(c: &mut Criterion) {
+    let base = Scenario::from_toml_with_overrides(
+        presets::find("default").unwrap().text,
+        "default",
+        &["sim.duration=5".to_string()],
+    )
+    .unwrap();
+    let axes = [
+        Axis::parse("terrain.height=0.02:0.06:20").unwrap(),
+        Axis::parse("control.current1=0:2:20").unwrap(),
+    ];
+    let points = grid(&axes);
+    let mut g = c.benchmark_group("sweep 20x20 of 5 s runs");
+    g.sample_size(10);
+    g.bench_function("parallel (all cores)", |b| {
+        b.iter(|| {
+            points
+                .par_iter()
+                .map(|p| run_point(&base, p, &presets::read_data).unwrap().rms_d_c)
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("one thread (baseline)", |b| {
+        b.iter(|| {
+            points
+                .iter()
+                .map(|p| run_point(&base, p, &presets::read_data).unwrap().rms_d_c)
+                .sum::<f64>()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

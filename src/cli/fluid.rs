@@ -1,0 +1,70 @@
+//! `mrarm fluid`: the yield stress of an MR fluid against the field (paper Fig. 8).
+
+use super::files::write_file;
+use super::table::{format_table, num};
+use crate::sim::damper::fluid::Fluid;
+use crate::sim::error::{SimError, SimResult};
+use clap::Args;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Arguments of `mrarm fluid`.
+#[derive(Args, Debug)]
+pub struct FluidArgs {
+    /// Fluid name.
+    #[arg(long, default_value = "MRF-132DG")]
+    pub fluid: String,
+    /// Highest field [A/m].
+    #[arg(long, default_value_t = 300e3)]
+    pub h_max: f64,
+    /// Write the curve here (CSV columns H [A/m], tau_y [Pa]).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// Prints or writes the curve.
+pub fn run(a: &FluidArgs) -> SimResult<()> {
+    let f = Fluid::by_name(&a.fluid).ok_or_else(|| {
+        SimError::invalid(
+            "--fluid",
+            format!("\"{}\"", a.fluid),
+            format!("one of {}", Fluid::names().join(", ")),
+        )
+    })?;
+    if !(a.h_max.is_finite() && a.h_max > 0.0 && a.h_max <= 1e7) {
+        return Err(SimError::invalid(
+            "--h-max",
+            a.h_max,
+            "0 < value <= 1e7 A/m",
+        ));
+    }
+    match &a.out {
+        Some(path) => {
+            let mut csv = String::from("H,tau_y\n");
+            for k in 0..=300 {
+                let h = a.h_max * k as f64 / 300.0;
+                let _ = writeln!(csv, "{h},{}", f.yield_stress(h));
+            }
+            write_file(path, &csv)
+        }
+        None => {
+            let rows: Vec<_> = (0..=6)
+                .map(|k| {
+                    let h = a.h_max * k as f64 / 6.0;
+                    (
+                        format!("{} kA/m", num(h / 1e3)),
+                        num(f.yield_stress(h) / 1e3),
+                        "kPa".to_string(),
+                    )
+                })
+                .collect();
+            let title = format!(
+                "{}: tau_y(H) = {:.1} kPa tanh(6.33e-6 H), saturating near 200 kA/m (write it with --out)",
+                f.name,
+                f.tau_saturation() / 1e3
+            );
+            print!("{}", format_table(&title, &rows));
+            Ok(())
+        }
+    }
+}

@@ -1,0 +1,101 @@
+//! Parameter grids for sweeps (MODEL.md section 10): any scenario keys over a grid, any metric
+//! out. The grid and one point's evaluation live here; the command line runs points in parallel.
+
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::metrics::Summary;
+use crate::sim::model::{Model, ReadFile};
+use crate::sim::run::run;
+use crate::sim::scenario::Scenario;
+
+/// One swept key: `KEY=START:STOP:N`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// The dotted scenario key.
+    pub key: String,
+    /// The values, `N` evenly spaced from START to STOP.
+    pub values: Vec<f64>,
+}
+
+impl Axis {
+    /// Parses `KEY=START:STOP:N` (N >= 1; N = 1 takes START).
+    pub fn parse(spec: &str) -> SimResult<Axis> {
+        let bad = |reason: &str| SimError::Override {
+            given: spec.to_string(),
+            reason: format!("{reason}; expected KEY=START:STOP:N, e.g. terrain.height=0.02:0.06:5"),
+        };
+        let (key, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
+        let parts: Vec<&str> = range.split(':').collect();
+        if parts.len() != 3 {
+            return Err(bad("the range needs three parts"));
+        }
+        let start: f64 = parts[0]
+            .trim()
+            .parse()
+            .map_err(|_| bad("START is not a number"))?;
+        let stop: f64 = parts[1]
+            .trim()
+            .parse()
+            .map_err(|_| bad("STOP is not a number"))?;
+        let n: usize = parts[2]
+            .trim()
+            .parse()
+            .map_err(|_| bad("N is not a whole number"))?;
+        if !(1..=10_000).contains(&n) || !start.is_finite() || !stop.is_finite() {
+            return Err(bad("N must be 1 to 10000 and the bounds finite"));
+        }
+        let values = (0..n)
+            .map(|i| {
+                let f = if n == 1 {
+                    0.0
+                } else {
+                    i as f64 / (n - 1) as f64
+                };
+                start * (1.0 - f) + stop * f
+            })
+            .collect();
+        Ok(Axis {
+            key: key.trim().to_string(),
+            values,
+        })
+    }
+}
+
+/// All grid points, the last axis varying fastest: the overrides of each point.
+pub fn grid(axes: &[Axis]) -> Vec<Vec<(String, f64)>> {
+    let mut points = vec![vec![]];
+    for axis in axes {
+        let mut next = Vec::with_capacity(points.len() * axis.values.len());
+        for p in &points {
+            for &v in &axis.values {
+                let mut q = p.clone();
+                q.push((axis.key.clone(), v));
+                next.push(q);
+            }
+        }
+        points = next;
+    }
+    points
+}
+
+/// Runs one grid point of `base` and returns its summary.
+pub fn run_point(base: &Scenario, point: &[(String, f64)], read: ReadFile) -> SimResult<Summary> {
+    let overrides: Vec<String> = point.iter().map(|(k, v)| format!("{k}={v:?}")).collect();
+    let s = base.with_overrides(&overrides)?;
+    Ok(run(Model::build(&s, read)?, false, &mut |_| {})?.summary)
+}
+
+/// A metric of a summary by its JSON name (`rms_dC`, `F_zef`, ...).
+pub fn metric(summary: &Summary, name: &str) -> SimResult<f64> {
+    let v = serde_json::to_value(summary).map_err(|e| SimError::Physics {
+        message: e.to_string(),
+    })?;
+    match v.get(name) {
+        Some(x) => Ok(x.as_f64().unwrap_or(f64::NAN)),
+        None => Err(SimError::invalid(
+            "--metric",
+            name,
+            "a summary name: rms_dB, peak_dB, rms_dC, peak_dC, rms_dC_z, peak_dC_z, settling_time_C, F_zef, F_z_ref, \
+             peak_R1, peak_R2, rms_R1, rms_R2, energy_1, energy_2, coil_power, rms_body_acc",
+        )),
+    }
+}
