@@ -4,6 +4,7 @@ mod damper;
 mod files;
 mod fluid;
 mod laws;
+mod modes;
 mod presets;
 mod simulate;
 mod sweep;
@@ -29,6 +30,8 @@ pub enum Command {
     Damper(damper::DamperArgs),
     /// List the presets.
     Presets,
+    /// Natural frequencies, damping ratios and mode shapes of the linearised system.
+    Modes(modes::ModesArgs),
     /// A grid over scenario keys, in parallel, any metrics out.
     Sweep(sweep::SweepArgs),
     /// The yield stress of an MR fluid against the field (paper Fig. 8).
@@ -46,6 +49,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Laws(a)) => laws::run_laws(&a),
         Some(Command::Fluid(a)) => fluid::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
+        Some(Command::Modes(a)) => modes::run(&a),
         None => {
             use clap::CommandFactory;
             let _ = Cli::command().print_help();

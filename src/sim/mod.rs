@@ -23,6 +23,7 @@ pub mod coupled;
 pub mod damper;
 pub mod error;
 pub mod integrator;
+pub mod linear;
 pub mod metrics;
 pub mod model;
 pub mod motion;

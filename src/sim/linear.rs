@@ -1,0 +1,227 @@
+//! Linearisation at the static equilibrium (MODEL.md section 10): modes and frequency responses.
+//!
+//! Every damper is replaced by its equivalent viscous damper at a stated rod-speed amplitude `V`
+//! (harmonic balance: the coefficient that absorbs the same energy per cycle,
+//! `c_eq = (1 / (pi V)) int_0^2pi R(V cos phi) cos phi dphi` with the damper's steady
+//! characteristic at ambient temperature); then the right-hand side is differentiated by central
+//! differences around the equilibrium: `x'' = K x + C x' (+ inputs)`, `A = [[0, I], [K, C]]`.
+
+use crate::sim::damper::Damper;
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::model::Model;
+use crate::sim::rhs::{rhs, Probe};
+use crate::sim::scenario::{DamperConfig, DamperModel, ProfileKind, Scenario};
+use crate::sim::state::MAX_STATES;
+use nalgebra::{Complex, DMatrix, DVector};
+
+/// Equivalent viscous coefficient [N s/m] of a damper at rod-speed amplitude `v` [m/s] and
+/// current `i` [A].
+pub fn equivalent_damping(d: &Damper, v: f64, i: f64) -> f64 {
+    let n = 720;
+    let t = d.thermal.ambient;
+    let sum: f64 = (0..n)
+        .map(|k| {
+            let phi = std::f64::consts::TAU * (k as f64 + 0.5) / n as f64;
+            d.steady_force(v * phi.cos(), i, t) * phi.cos()
+        })
+        .sum();
+    sum * std::f64::consts::TAU / n as f64 / (std::f64::consts::PI * v)
+}
+
+fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
+    DamperConfig {
+        model: if c > 0.0 {
+            DamperModel::Viscous
+        } else {
+            DamperModel::None
+        },
+        damping: c,
+        viscosity_temperature_coefficient: 0.0,
+        ..cfg.clone()
+    }
+}
+
+/// The scenario with every damper replaced by its equivalent viscous damper at rod speed `v`
+/// [m/s], on a flat road; `fixed_hull` holds the hull still (the arm alone).
+pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scenario> {
+    if !(v.is_finite() && v > 0.0 && v <= 10.0) {
+        return Err(SimError::invalid("--velocity", v, "0 < value <= 10 m/s"));
+    }
+    let mut l = s.clone();
+    let currents = [s.control.current1, s.control.current2];
+    l.damper1 = as_viscous(
+        &s.damper1,
+        equivalent_damping(&Damper::from_config(&s.damper1), v, currents[0]),
+    );
+    l.damper2 = as_viscous(
+        &s.damper2,
+        equivalent_damping(&Damper::from_config(&s.damper2), v, currents[1]),
+    );
+    l.quarter_car.damper = as_viscous(
+        &s.quarter_car.damper,
+        equivalent_damping(&Damper::from_config(&s.quarter_car.damper), v, currents[0]),
+    );
+    l.terrain.profile = ProfileKind::Flat;
+    l.chassis.motion = fixed_hull.then(|| FIXED.to_string());
+    if fixed_hull {
+        l.sim.coupling = crate::sim::scenario::Coupling::OneWay;
+    }
+    l.sim.duration = 1.0;
+    l.sim.dt = None;
+    Ok(l)
+}
+
+/// Name of the built-in still base motion used by `fixed_hull`.
+pub const FIXED: &str = "(fixed hull)";
+
+/// Resolves [`FIXED`] to a motion file of zeros.
+pub fn read_fixed(path: &str) -> SimResult<String> {
+    if path == FIXED {
+        Ok("t,z_A,theta\n0,0,0\n1,0,0\n2,0,0\n3,0,0\n".into())
+    } else {
+        Err(SimError::Data {
+            file: path.into(),
+            line: None,
+            message: "not available to the linearisation".into(),
+        })
+    }
+}
+
+/// A linearised model: the mechanical coordinates, their names, and `A`.
+#[derive(Clone, Debug)]
+pub struct Linear {
+    /// Names of the coordinates (`z`, `theta`, `z_w1`, ..., `q1`, `q2`; `z_s`, `z_u`).
+    pub names: Vec<String>,
+    /// Position indices in the state vector.
+    pub pos: Vec<usize>,
+    /// Velocity indices in the state vector.
+    pub vel: Vec<usize>,
+    /// The state matrix `[[0, I], [K, C]]` (2n x 2n).
+    pub a: DMatrix<f64>,
+}
+
+/// Linearises a model at its initial (equilibrium) state.
+pub fn linearize(model: &Model) -> Linear {
+    let lay = model.layout;
+    let mut names = vec![];
+    let mut pos = vec![];
+    let mut vel = vec![];
+    if model.quarter_car.is_some() {
+        names = vec!["z_s".into(), "z_u".into()];
+        pos = vec![lay.arm, lay.arm + 1];
+        vel = vec![lay.arm + 2, lay.arm + 3];
+    } else {
+        if lay.wheels > 0 {
+            names.push("z".into());
+            names.push("theta".into());
+            pos.extend([lay.hull, lay.hull + 1]);
+            vel.extend([lay.hull_rate, lay.hull_rate + 1]);
+            for i in 0..lay.wheels {
+                names.push(format!("z_w{}", i + 1));
+                pos.push(lay.wheel + i);
+                vel.push(lay.wheel_rate + i);
+            }
+        }
+        names.extend(["q1".to_string(), "q2".to_string()]);
+        pos.extend([lay.arm, lay.arm + 1]);
+        vel.extend([lay.arm + 2, lay.arm + 3]);
+    }
+    let n = pos.len();
+    let x0 = model.initial_state();
+    let acc = |y: &[f64; MAX_STATES]| {
+        let mut dy = [0.0; MAX_STATES];
+        let mut p = Probe::default();
+        rhs(model, 0.0, y, x0.command, &mut dy, &mut p);
+        vel.iter().map(|&j| dy[j]).collect::<Vec<f64>>()
+    };
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+    }
+    for (col, &j) in pos.iter().chain(vel.iter()).enumerate() {
+        let h = 1e-7;
+        let (mut yp, mut ym) = (x0.y, x0.y);
+        yp[j] += h;
+        ym[j] -= h;
+        let (fp, fm) = (acc(&yp), acc(&ym));
+        for i in 0..n {
+            a[(n + i, col)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    Linear { names, pos, vel, a }
+}
+
+/// One mode of the linearised system.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Mode {
+    /// Undamped natural frequency `|lambda| / 2 pi` [Hz].
+    pub frequency_hz: f64,
+    /// Damping ratio `-Re(lambda) / |lambda|` [-].
+    pub damping_ratio: f64,
+    /// Mode shape over the coordinates, largest component 1 (real part after aligning its phase).
+    pub shape: Vec<f64>,
+}
+
+/// The oscillatory modes, sorted by frequency.
+pub fn modes(lin: &Linear) -> Vec<Mode> {
+    let n = lin.pos.len();
+    let eig = lin.a.complex_eigenvalues();
+    let mut out: Vec<Mode> = eig
+        .iter()
+        .filter(|l| l.im > 1e-6)
+        .map(|l| {
+            let w = l.norm();
+            let shape = shape_of(&lin.a, *l, n);
+            Mode {
+                frequency_hz: w / std::f64::consts::TAU,
+                damping_ratio: -l.re / w,
+                shape,
+            }
+        })
+        .collect();
+    out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    out
+}
+
+/// The eigenvector of eigenvalue `l` by inverse iteration; its position part, normalised.
+fn shape_of(a: &DMatrix<f64>, l: Complex<f64>, n: usize) -> Vec<f64> {
+    let m = a.map(|x| Complex::new(x, 0.0));
+    let shift = l * Complex::new(1.0 + 1e-9, 1e-9);
+    let sys = m - DMatrix::from_diagonal_element(2 * n, 2 * n, shift);
+    let lu = sys.lu();
+    let mut v = DVector::from_element(2 * n, Complex::new(1.0, 0.3));
+    for _ in 0..4 {
+        if let Some(w) = lu.solve(&v) {
+            let norm = w.norm();
+            v = w / Complex::new(norm, 0.0);
+        }
+    }
+    let (imax, _) = (0..n)
+        .map(|i| (i, v[i].norm()))
+        .fold((0, 0.0), |b, x| if x.1 > b.1 { x } else { b });
+    let r = v[imax];
+    (0..n).map(|i| (v[i] / r).re).collect()
+}
+
+/// The complex response `(j w I - A)^-1 b` [per unit input].
+pub fn response(
+    a: &DMatrix<f64>,
+    b: &DVector<Complex<f64>>,
+    w: f64,
+) -> Option<DVector<Complex<f64>>> {
+    let n = a.nrows();
+    let m = DMatrix::from_diagonal_element(n, n, Complex::new(0.0, w))
+        - a.map(|x| Complex::new(x, 0.0));
+    m.lu().solve(b)
+}
+
+/// Builds the linear model of a scenario (see [`linear_scenario`]); `read` resolves its files.
+pub fn linear_model(
+    s: &Scenario,
+    v: f64,
+    fixed_hull: bool,
+    read: crate::sim::model::ReadFile,
+) -> SimResult<Model> {
+    let l = linear_scenario(s, v, fixed_hull)?;
+    Model::build(&l, &|p| if p == FIXED { read_fixed(p) } else { read(p) })
+}
