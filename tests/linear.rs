@@ -89,3 +89,87 @@ fn joint_damping_gives_the_expected_damping_ratio() {
     .unwrap();
     assert!(modes(&linearize(&on))[0].damping_ratio > modes(&linearize(&off))[0].damping_ratio);
 }
+
+const LINEAR_QC: &[&str] = &[
+    "quarter_car.damper.model=viscous",
+    "quarter_car.damper.damping=800",
+    "quarter_car.damper.viscosity_temperature_coefficient=0",
+    "control.law=constant",
+    "chassis.speed=2",
+];
+
+#[test]
+fn quarter_car_transmissibility_matches_the_closed_form() {
+    use mrarm::sim::frf::{linear_frf, Input};
+    use mrarm::sim::quarter_car::QuarterCarModel;
+    let s = scenario("quarter-car", LINEAR_QC);
+    let qc = QuarterCarModel::from_config(&s.quarter_car);
+    let fs: Vec<f64> = (0..40).map(|k| 0.3 * 1.12f64.powi(k)).collect();
+    let got = linear_frf(&s, Input::Road, "z_s", &fs, 0.02, &presets::read_data).unwrap();
+    for p in got {
+        let (mag, phase) = qc.transmissibility(800.0, p.f);
+        assert!(
+            (p.magnitude / mag - 1.0).abs() < 1e-4,
+            "{} Hz: {} vs {}",
+            p.f,
+            p.magnitude,
+            mag
+        );
+        assert!(
+            (p.phase_deg - phase).abs() < 0.05,
+            "{} Hz: {} vs {} deg",
+            p.f,
+            p.phase_deg,
+            phase
+        );
+    }
+}
+
+#[test]
+fn stepped_sines_of_linear_scenarios_match_the_linear_response() {
+    use mrarm::sim::frf::{linear_frf, nonlinear_frf, Input};
+    let fs = [1.5, 4.0, 9.0];
+    let cases: Vec<(Scenario, Input, &str)> = vec![
+        (scenario("quarter-car", LINEAR_QC), Input::Road, "z_s"),
+        (
+            scenario(
+                "default",
+                &[
+                    "damper1.model=viscous",
+                    "damper2.model=viscous",
+                    "damper1.viscosity_temperature_coefficient=0",
+                    "damper2.viscosity_temperature_coefficient=0",
+                ],
+            ),
+            Input::ZA,
+            "dC_z",
+        ),
+        (
+            scenario("default", &["damper1.model=none", "damper2.model=none"]),
+            Input::Theta,
+            "q1",
+        ),
+    ];
+    for (s, input, out) in cases {
+        let lin = linear_frf(&s, input, out, &fs, 0.02, &presets::read_data).unwrap();
+        let amp = if input == Input::Theta { 1e-4 } else { 1e-3 };
+        let non = nonlinear_frf(&s, input, out, &fs, amp, &presets::read_data).unwrap();
+        for (a, b) in lin.iter().zip(&non) {
+            assert!(
+                (b.magnitude / a.magnitude - 1.0).abs() < 0.02,
+                "{input:?} {} Hz: {} vs {}",
+                a.f,
+                b.magnitude,
+                a.magnitude
+            );
+            let dp = mrarm::sim::quarter_car::wrap_deg(b.phase_deg - a.phase_deg);
+            assert!(
+                dp.abs() < 2.0,
+                "{input:?} {} Hz: phase {} vs {}",
+                a.f,
+                b.phase_deg,
+                a.phase_deg
+            );
+        }
+    }
+}

@@ -3,6 +3,7 @@
 mod damper;
 mod files;
 mod fluid;
+mod frf;
 mod laws;
 mod modes;
 mod presets;
@@ -32,6 +33,8 @@ pub enum Command {
     Presets,
     /// Natural frequencies, damping ratios and mode shapes of the linearised system.
     Modes(modes::ModesArgs),
+    /// Transmissibility from z_A, theta or the road to an output (linear, or stepped sines).
+    Frf(frf::FrfArgs),
     /// A grid over scenario keys, in parallel, any metrics out.
     Sweep(sweep::SweepArgs),
     /// The yield stress of an MR fluid against the field (paper Fig. 8).
@@ -50,6 +53,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Fluid(a)) => fluid::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Modes(a)) => modes::run(&a),
+        Some(Command::Frf(a)) => frf::run(&a),
         None => {
             use clap::CommandFactory;
             let _ = Cli::command().print_help();

@@ -22,6 +22,7 @@ pub mod control;
 pub mod coupled;
 pub mod damper;
 pub mod error;
+pub mod frf;
 pub mod integrator;
 pub mod linear;
 pub mod metrics;

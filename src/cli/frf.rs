@@ -1,0 +1,89 @@
+//! `mrarm frf`: transmissibility (magnitude and phase) from the linearised model or from
+//! stepped-sine runs of the full model.
+
+use super::files::{load_scenario, write_file};
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::frf::{linear_frf, nonlinear_frf, Input};
+use clap::Args;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Arguments of `mrarm frf`.
+#[derive(Args, Debug)]
+pub struct FrfArgs {
+    /// Scenario TOML file or preset name.
+    pub scenario: String,
+    /// Excitation: z_A, theta or road.
+    #[arg(long, default_value = "z_A")]
+    pub input: String,
+    /// Response: dC_z, dC_x, dB_z, dB_x, q1, q2, z, theta (robot); z_s, z_u (quarter car).
+    #[arg(long, default_value = "dC_z")]
+    pub output: String,
+    /// Lowest frequency [Hz].
+    #[arg(long, default_value_t = 0.5)]
+    pub fmin: f64,
+    /// Highest frequency [Hz].
+    #[arg(long, default_value_t = 30.0)]
+    pub fmax: f64,
+    /// Number of frequencies (log-spaced).
+    #[arg(long, default_value_t = 60)]
+    pub points: usize,
+    /// Stepped-sine runs of the full nonlinear model instead of the linearisation.
+    #[arg(long)]
+    pub nonlinear: bool,
+    /// Excitation amplitude of the stepped sines [m, or rad for theta].
+    #[arg(long, default_value_t = 0.002)]
+    pub amplitude: f64,
+    /// Rod-speed amplitude for the dampers' equivalent viscous coefficients (linear) [m/s].
+    #[arg(long, default_value_t = 0.02)]
+    pub velocity: f64,
+    /// Write `f,magnitude,phase_deg` here; otherwise print it.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Override a scenario key.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// Computes and writes the response.
+pub fn run(a: &FrfArgs) -> SimResult<()> {
+    let (s, origin) = load_scenario(&a.scenario, &a.set)?;
+    let input = Input::parse(&a.input)?;
+    if !(a.fmin.is_finite() && a.fmin > 0.0 && a.fmax > a.fmin && a.fmax <= 1000.0) {
+        return Err(SimError::invalid(
+            "--fmin/--fmax",
+            format!("{} / {}", a.fmin, a.fmax),
+            "0 < fmin < fmax <= 1000 Hz",
+        ));
+    }
+    if !(2..=10_000).contains(&a.points) {
+        return Err(SimError::invalid("--points", a.points, "2 to 10000"));
+    }
+    if !(a.amplitude.is_finite() && a.amplitude > 0.0 && a.amplitude <= 0.1) {
+        return Err(SimError::invalid(
+            "--amplitude",
+            a.amplitude,
+            "0 < value <= 0.1",
+        ));
+    }
+    let fs: Vec<f64> = (0..a.points)
+        .map(|k| a.fmin * (a.fmax / a.fmin).powf(k as f64 / (a.points - 1) as f64))
+        .collect();
+    let read = |p: &str| origin.read(p);
+    let points = if a.nonlinear {
+        nonlinear_frf(&s, input, &a.output, &fs, a.amplitude, &read)?
+    } else {
+        linear_frf(&s, input, &a.output, &fs, a.velocity, &read)?
+    };
+    let mut csv = String::from("f,magnitude,phase_deg\n");
+    for p in &points {
+        let _ = writeln!(csv, "{},{},{}", p.f, p.magnitude, p.phase_deg);
+    }
+    match &a.out {
+        Some(path) => write_file(path, &csv),
+        None => {
+            print!("{csv}");
+            Ok(())
+        }
+    }
+}

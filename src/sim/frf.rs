@@ -1,0 +1,308 @@
+//! Frequency response (MODEL.md section 10): transmissibility from `z_A`, `theta` or the road to
+//! an output, from the linearised model or from stepped-sine runs of the full model.
+//!
+//! Inputs: `z_A` and `theta` move hinge A of an arm on an otherwise still hull (prescribed base
+//! motion); `road` drives the chassis (or the quarter car), each wheel seeing the road later by
+//! its distance behind the front wheel over the speed. Outputs are the linear combinations of the
+//! coordinates named in [`OUTPUTS`], in the hull frame.
+
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::linear::{linear_model, linearize, response};
+use crate::sim::model::{Model, ReadFile};
+use crate::sim::outputs::Sample;
+use crate::sim::rhs::{rhs, Probe};
+use crate::sim::run::Simulation;
+use crate::sim::scenario::{ModelKind, ProfileKind, Scenario};
+use crate::sim::state::MAX_STATES;
+use nalgebra::{Complex, DVector};
+
+/// The output names `frf --output` accepts.
+pub const OUTPUTS: &[&str] = &[
+    "dC_z", "dC_x", "dB_z", "dB_x", "q1", "q2", "z", "theta", "z_s", "z_u",
+];
+
+/// Excitation of a frequency response.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// Vertical motion of hinge A [m].
+    ZA,
+    /// Hull pitch [rad].
+    Theta,
+    /// Road height under the front wheel [m].
+    Road,
+}
+
+impl Input {
+    /// Parses `z_A`, `theta` or `road`.
+    pub fn parse(s: &str) -> SimResult<Input> {
+        match s {
+            "z_A" => Ok(Input::ZA),
+            "theta" => Ok(Input::Theta),
+            "road" => Ok(Input::Road),
+            _ => Err(SimError::invalid("--input", s, "z_A, theta or road")),
+        }
+    }
+
+    /// Whether the arm sits on a still hull for this input.
+    pub fn fixed_hull(self) -> bool {
+        self != Input::Road
+    }
+}
+
+/// One point of a frequency response.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrfPoint {
+    /// Frequency [Hz].
+    pub f: f64,
+    /// Magnitude [output unit per input unit].
+    pub magnitude: f64,
+    /// Phase [deg], output relative to input.
+    pub phase_deg: f64,
+}
+
+/// Output row `c` over the coordinates of a linear model (positions only).
+fn output_row(model: &Model, names: &[String], output: &str) -> SimResult<Vec<f64>> {
+    let mut c = vec![0.0; names.len()];
+    let idx = |n: &str| names.iter().position(|x| x == n);
+    let set = |c: &mut Vec<f64>, n: &str, v: f64| -> SimResult<()> {
+        let i = idx(n).ok_or_else(|| {
+            SimError::invalid(
+                "--output",
+                output,
+                format!("one of the model's: {}", names.join(", ")),
+            )
+        })?;
+        c[i] += v;
+        Ok(())
+    };
+    match output {
+        "q1" | "q2" | "z" | "theta" | "z_s" | "z_u" => set(&mut c, output, 1.0)?,
+        "dC_z" | "dC_x" | "dB_z" | "dB_x" => {
+            let arm = &model.arm;
+            let p = arm.pose([0.0, 0.0], 0.0, [0.0, 0.0]);
+            let point = if output.starts_with("dC") { p.c } else { p.b };
+            let comp = if output.ends_with('z') { 1 } else { 0 };
+            // hull-frame Jacobian at the nominal pose: d point / d q1 = perp(point - A), d C / d q2 = perp(C - B)
+            let j1 = [-point[1], point[0]];
+            set(&mut c, "q1", j1[comp])?;
+            if output.starts_with("dC") {
+                let j2 = [-(p.c[1] - p.b[1]), p.c[0] - p.b[0]];
+                set(&mut c, "q2", j2[comp])?;
+            }
+        }
+        _ => return Err(SimError::invalid("--output", output, OUTPUTS.join(", "))),
+    }
+    Ok(c)
+}
+
+/// The linear frequency response at the frequencies `fs` [Hz].
+pub fn linear_frf(
+    s: &Scenario,
+    input: Input,
+    output: &str,
+    fs: &[f64],
+    v_eq: f64,
+    read: ReadFile,
+) -> SimResult<Vec<FrfPoint>> {
+    let model = linear_model(s, v_eq, input.fixed_hull(), read)?;
+    let lin = linearize(&model);
+    let n = lin.pos.len();
+    let c = output_row(&model, &lin.names, output)?;
+    // input columns: d(accelerations)/d(input and its derivatives)
+    let x0 = model.initial_state();
+    let acc_of = |y: &[f64; MAX_STATES], base: Option<(f64, f64, f64, f64)>| -> Vec<f64> {
+        match base {
+            Some((az, th, dth, ddth)) => {
+                let lay = model.layout;
+                let q = [y[lay.arm], y[lay.arm + 1]];
+                let dq = [y[lay.arm + 2], y[lay.arm + 3]];
+                let mut dy = [0.0; MAX_STATES];
+                let mut p = Probe::default();
+                rhs(&model, 0.0, y, x0.command, &mut dy, &mut p);
+                // the damper torques at the equilibrium do not depend on the base input
+                let tau = [
+                    -p.damper[0].force * p.mount[0].lever,
+                    -p.damper[1].force * p.mount[1].lever,
+                ];
+                model
+                    .arm
+                    .accelerations(th, dth, ddth, [0.0, az], q, dq, tau)
+                    .to_vec()
+            }
+            None => vec![],
+        }
+    };
+    let mut out = Vec::with_capacity(fs.len());
+    for &f in fs {
+        let w = std::f64::consts::TAU * f;
+        let mut b = DVector::from_element(2 * n, Complex::new(0.0, 0.0));
+        match input {
+            Input::ZA | Input::Theta => {
+                let h = 1e-6;
+                let d = |k: usize| {
+                    let mut p = [0.0; 4];
+                    let mut m = [0.0; 4];
+                    p[k] = h;
+                    m[k] = -h;
+                    let (ap, am) = (
+                        acc_of(&x0.y, Some((p[0], p[1], p[2], p[3]))),
+                        acc_of(&x0.y, Some((m[0], m[1], m[2], m[3]))),
+                    );
+                    [(ap[0] - am[0]) / (2.0 * h), (ap[1] - am[1]) / (2.0 * h)]
+                };
+                let jw = Complex::new(0.0, w);
+                let col = if input == Input::ZA {
+                    // z_A'' = -w^2 z_A
+                    d(0).map(|x| Complex::new(x * -w * w, 0.0))
+                } else {
+                    let (a, bb, cc) = (d(1), d(2), d(3));
+                    [0, 1].map(|i| Complex::new(a[i], 0.0) + jw * bb[i] + jw * jw * cc[i])
+                };
+                b[n] = col[0];
+                b[n + 1] = col[1];
+            }
+            Input::Road => {
+                let speed = model.chassis.speed;
+                if let Some(q) = &model.quarter_car {
+                    b[n + 1] = Complex::new(q.k_t / q.m_u, 0.0);
+                } else {
+                    let ch = &model.chassis;
+                    let front = ch.stations.iter().cloned().fold(f64::MIN, f64::max);
+                    for i in 0..model.layout.wheels {
+                        let delay = if speed > 0.0 {
+                            (front - ch.stations[i]) / speed
+                        } else {
+                            0.0
+                        };
+                        let gain = Complex::new(ch.k_t, w * ch.c_t) / ch.wheel_mass;
+                        let j = lin
+                            .names
+                            .iter()
+                            .position(|x| *x == format!("z_w{}", i + 1))
+                            .unwrap_or(0);
+                        b[n + j] = gain * Complex::from_polar(1.0, -w * delay);
+                    }
+                }
+            }
+        }
+        let x = response(&lin.a, &b, w).ok_or_else(|| SimError::Physics {
+            message: format!("the linear system is singular at {f} Hz"),
+        })?;
+        let y: Complex<f64> = (0..n).map(|i| x[i] * c[i]).sum();
+        out.push(FrfPoint {
+            f,
+            magnitude: y.norm(),
+            phase_deg: crate::sim::quarter_car::wrap_deg(y.arg().to_degrees()),
+        });
+    }
+    Ok(out)
+}
+
+/// The output quantity of a sample.
+fn output_of(s: &Sample, output: &str) -> f64 {
+    match output {
+        "dC_z" => s.d_c[1],
+        "dC_x" => s.d_c[0],
+        "dB_z" => s.d_b[1],
+        "dB_x" => s.d_b[0],
+        "q1" | "z_s" => s.q[0],
+        "q2" | "z_u" => s.q[1],
+        "z" => s.z_hull,
+        "theta" => s.theta,
+        _ => f64::NAN,
+    }
+}
+
+/// The response from stepped-sine runs of the full model: for each frequency, `settle` s and then
+/// 10 cycles of excitation with amplitude `amplitude` [m or rad]; the output's fundamental by a
+/// single-frequency Fourier sum over the last 10 cycles.
+pub fn nonlinear_frf(
+    s: &Scenario,
+    input: Input,
+    output: &str,
+    fs: &[f64],
+    amplitude: f64,
+    read: ReadFile,
+) -> SimResult<Vec<FrfPoint>> {
+    if !OUTPUTS.contains(&output) {
+        return Err(SimError::invalid("--output", output, OUTPUTS.join(", ")));
+    }
+    let mut out = vec![];
+    for &f in fs {
+        let w = std::f64::consts::TAU * f;
+        let cycles = 10.0;
+        let settle = (3.0f64).max(20.0 / f);
+        let duration = settle + cycles / f;
+        let mut sc = s.clone();
+        sc.sim.duration = duration;
+        sc.sim.output_rate = (f * 200.0).clamp(200.0, 20_000.0);
+        let mut phase0 = 0.0;
+        let motion_text;
+        match input {
+            Input::ZA | Input::Theta => {
+                let pts = ((duration * f * 100.0).ceil() as usize).max(400);
+                let mut t = String::from("t,z_A,theta\n");
+                for k in 0..=pts {
+                    let tk = duration * k as f64 / pts as f64;
+                    let v = amplitude * (w * tk).sin();
+                    let (z, th) = if input == Input::ZA {
+                        (v, 0.0)
+                    } else {
+                        (0.0, v)
+                    };
+                    t.push_str(&format!("{tk},{z},{th}\n"));
+                }
+                motion_text = t;
+                sc.chassis.motion = Some(crate::sim::linear::FIXED.into());
+                sc.terrain.profile = ProfileKind::Flat;
+            }
+            Input::Road => {
+                let v = sc.chassis.speed;
+                if v <= 0.0 {
+                    return Err(SimError::invalid(
+                        "chassis.speed",
+                        v,
+                        "> 0 for a road input",
+                    ));
+                }
+                motion_text = String::new();
+                sc.terrain.profile = ProfileKind::Sine;
+                sc.terrain.amplitude = amplitude;
+                sc.terrain.wavelength = v / f;
+                sc.terrain.start = -100.0;
+                let front = if sc.model == ModelKind::QuarterCar {
+                    0.0
+                } else {
+                    sc.chassis.wheel_x.iter().cloned().fold(f64::MIN, f64::max)
+                };
+                // the road under the front wheel: amplitude sin(w t + 2 pi (front - start) / wavelength)
+                phase0 = std::f64::consts::TAU * (front - sc.terrain.start) / sc.terrain.wavelength;
+            }
+        }
+        let model = Model::build(&sc, &|p| {
+            if p == crate::sim::linear::FIXED {
+                Ok(motion_text.clone())
+            } else {
+                read(p)
+            }
+        })?;
+        let mut sim = Simulation::new(model);
+        let (mut re, mut im, mut n) = (0.0, 0.0, 0usize);
+        sim.advance(duration, &mut |x| {
+            if x.t >= settle - 1e-12 && x.t < duration - 1e-9 {
+                let y = output_of(x, output);
+                re += y * (w * x.t + phase0).sin();
+                im += y * (w * x.t + phase0).cos();
+                n += 1;
+            }
+        })?;
+        // y = Y sin(w t + phase0 + p): sin-sum gives Y cos p / 2, cos-sum Y sin p / 2
+        let (a, b) = (2.0 * re / n as f64, 2.0 * im / n as f64);
+        out.push(FrfPoint {
+            f,
+            magnitude: a.hypot(b) / amplitude,
+            phase_deg: crate::sim::quarter_car::wrap_deg(b.atan2(a).to_degrees()),
+        });
+    }
+    Ok(out)
+}
