@@ -4,6 +4,7 @@ mod damper;
 mod files;
 mod fluid;
 mod frf;
+mod identify;
 mod laws;
 mod modes;
 mod presets;
@@ -35,6 +36,8 @@ pub enum Command {
     Modes(modes::ModesArgs),
     /// Transmissibility from z_A, theta or the road to an output (linear, or stepped sines).
     Frf(frf::FrfArgs),
+    /// Dominant frequency and damping ratio of a recorded oscillation, with uncertainties.
+    Identify(identify::IdentifyArgs),
     /// A grid over scenario keys, in parallel, any metrics out.
     Sweep(sweep::SweepArgs),
     /// The yield stress of an MR fluid against the field (paper Fig. 8).
@@ -54,6 +57,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Modes(a)) => modes::run(&a),
         Some(Command::Frf(a)) => frf::run(&a),
+        Some(Command::Identify(a)) => identify::run(&a),
         None => {
             use clap::CommandFactory;
             let _ = Cli::command().print_help();

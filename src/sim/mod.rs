@@ -23,6 +23,7 @@ pub mod coupled;
 pub mod damper;
 pub mod error;
 pub mod frf;
+pub mod identify;
 pub mod integrator;
 pub mod linear;
 pub mod metrics;

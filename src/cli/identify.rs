@@ -1,0 +1,120 @@
+//! `mrarm identify`: dominant frequency and damping ratio of a recorded oscillation.
+
+use super::files::load_scenario;
+use super::table::{format_table, num};
+use crate::sim::arm::ArmModel;
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::identify::identify;
+use crate::sim::table_csv::parse_numeric_csv;
+use clap::Args;
+
+/// Arguments of `mrarm identify`.
+#[derive(Args, Debug)]
+pub struct IdentifyArgs {
+    /// CSV file with a `t` column (uniform sampling), e.g. the output of `mrarm simulate --out`.
+    pub signal: String,
+    /// The column to analyse (e.g. dC_z, q1).
+    #[arg(long)]
+    pub column: String,
+    /// Only samples at or after this time [s] (e.g. after the bump).
+    #[arg(long, default_value_t = f64::NEG_INFINITY)]
+    pub from: f64,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Also give the joint-A stiffness and resistance of this scenario's arm (elbow locked) that
+    /// would produce the identified frequency and damping.
+    #[arg(long)]
+    pub scenario: Option<String>,
+}
+
+/// Runs the identification.
+pub fn run(a: &IdentifyArgs) -> SimResult<()> {
+    let text = std::fs::read_to_string(&a.signal).map_err(|e| SimError::Data {
+        file: a.signal.clone(),
+        line: None,
+        message: format!("cannot read: {e}"),
+    })?;
+    let table = parse_numeric_csv(&text, &a.signal)?;
+    let t = table.column(&a.signal, "t")?;
+    let x = table.column(&a.signal, &a.column)?;
+    let (t, x): (Vec<f64>, Vec<f64>) = t
+        .iter()
+        .zip(x)
+        .filter(|(t, _)| **t >= a.from)
+        .map(|(t, x)| (*t, *x))
+        .unzip();
+    let id = identify(&t, &x).map_err(|e| match e {
+        SimError::Data { message, .. } => SimError::Data {
+            file: a.signal.clone(),
+            line: None,
+            message: format!("column `{}`: {message}", a.column),
+        },
+        e => e,
+    })?;
+    // joint A with the elbow locked: inertia M11 about A; c1 = M11 w^2, b1 = 2 zeta M11 w
+    let equivalent = match &a.scenario {
+        Some(s) => {
+            let (sc, _) = load_scenario(s, &[])?;
+            let arm = ArmModel::from_config(&sc.arm, [0.0, 0.0]);
+            let m11 = arm.mass_matrix(0.0)[0];
+            let w = std::f64::consts::TAU * id.natural_frequency_hz;
+            Some((m11 * w * w, 2.0 * id.zeta_envelope * m11 * w, m11))
+        }
+        None => None,
+    };
+    if a.json {
+        let mut v = serde_json::to_value(&id).unwrap_or_default();
+        if let Some((c, b, m)) = equivalent {
+            v["equivalent_c1_N_m_per_rad"] = c.into();
+            v["equivalent_b1_N_m_s_per_rad"] = b.into();
+            v["inertia_about_A_kg_m2"] = m.into();
+        }
+        println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+        return Ok(());
+    }
+    let mut rows = vec![
+        (
+            "FFT peak".to_string(),
+            num(id.fft_frequency_hz),
+            "Hz".to_string(),
+        ),
+        (
+            "damped frequency".into(),
+            format!(
+                "{} +- {}",
+                num(id.damped_frequency_hz),
+                num(id.damped_frequency_sd_hz)
+            ),
+            "Hz (mean peak period)".into(),
+        ),
+        (
+            "natural frequency".into(),
+            num(id.natural_frequency_hz),
+            "Hz".into(),
+        ),
+        (
+            "zeta, log decrement".into(),
+            num(id.zeta_log_decrement),
+            format!("over {} peaks", id.peaks),
+        ),
+        (
+            "zeta, envelope fit".into(),
+            format!("{} +- {}", num(id.zeta_envelope), num(id.zeta_envelope_sd)),
+            String::new(),
+        ),
+    ];
+    if let Some((c, b, m)) = equivalent {
+        rows.push((
+            "equivalent c1".into(),
+            num(c),
+            format!("N m/rad (elbow locked, M11 = {} kg m^2)", num(m)),
+        ));
+        rows.push(("equivalent b1".into(), num(b), "N m s/rad".into()));
+    }
+    print!(
+        "{}",
+        format_table(&format!("{} in {}", a.column, a.signal), &rows)
+    );
+    Ok(())
+}

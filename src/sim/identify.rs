@@ -1,0 +1,165 @@
+//! Identification of a recorded oscillation (MODEL.md section 10, the paper's "dynamic
+//! characteristics according to the results of the oscillation analysis"): the dominant
+//! frequency by FFT peak, and the damping ratio by logarithmic decrement and by an exponential
+//! envelope fit, each with an uncertainty estimate.
+
+use crate::sim::error::{SimError, SimResult};
+use rustfft::{num_complex::Complex, FftPlanner};
+use serde::Serialize;
+
+/// What `identify` finds.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Identified {
+    /// Frequency of the FFT peak (Hann window, zero-padded, parabolic interpolation) [Hz].
+    pub fft_frequency_hz: f64,
+    /// Damped frequency from the mean period of the decay's peaks [Hz].
+    pub damped_frequency_hz: f64,
+    /// Its standard uncertainty [Hz].
+    pub damped_frequency_sd_hz: f64,
+    /// Undamped natural frequency `f_d / sqrt(1 - zeta^2)` [Hz].
+    pub natural_frequency_hz: f64,
+    /// Damping ratio from the logarithmic decrement between the first and last peak used [-].
+    pub zeta_log_decrement: f64,
+    /// Damping ratio from a least-squares fit of ln(peak) against time, weighted by peak^2 [-].
+    pub zeta_envelope: f64,
+    /// Statistical standard uncertainty of `zeta_envelope` from the fit's residuals [-] (it does not
+    /// include the bias that noise puts on the smallest peaks).
+    pub zeta_envelope_sd: f64,
+    /// Number of peaks used.
+    pub peaks: usize,
+}
+
+/// Identifies the dominant oscillation of `x` sampled at times `t` (uniform spacing).
+pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
+    let n = x.len();
+    if n < 16 || t.len() != n {
+        return Err(SimError::Data {
+            file: "signal".into(),
+            line: None,
+            message: format!("need at least 16 samples, found {n}"),
+        });
+    }
+    let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
+    if !(dt > 0.0)
+        || t.windows(2)
+            .any(|w| ((w[1] - w[0]) - dt).abs() > 1e-6 * dt.max(1e-12) + 1e-9)
+    {
+        return Err(SimError::Data {
+            file: "signal".into(),
+            line: None,
+            message: "the time column must be uniformly spaced and increasing".into(),
+        });
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let y: Vec<f64> = x.iter().map(|v| v - mean).collect();
+
+    // FFT peak
+    let m = (4 * n).next_power_of_two();
+    let mut buf: Vec<Complex<f64>> = (0..m)
+        .map(|i| {
+            if i < n {
+                let w = 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / (n - 1) as f64).cos();
+                Complex::new(y[i] * w, 0.0)
+            } else {
+                Complex::new(0.0, 0.0)
+            }
+        })
+        .collect();
+    FftPlanner::new().plan_fft_forward(m).process(&mut buf);
+    let mag: Vec<f64> = buf[..m / 2].iter().map(|c| c.norm()).collect();
+    let k = (1..m / 2 - 1)
+        .max_by(|&a, &b| mag[a].total_cmp(&mag[b]))
+        .unwrap_or(1);
+    let (a, b, c) = (
+        mag[k - 1].max(1e-300).ln(),
+        mag[k].max(1e-300).ln(),
+        mag[k + 1].max(1e-300).ln(),
+    );
+    let denom = a - 2.0 * b + c;
+    let offset = if denom.abs() > 0.0 {
+        0.5 * (a - c) / denom
+    } else {
+        0.0
+    };
+    let fft_f = (k as f64 + offset) / (m as f64 * dt);
+
+    // peaks of the decay after the largest excursion
+    let start = (0..n)
+        .max_by(|&i, &j| y[i].abs().total_cmp(&y[j].abs()))
+        .unwrap_or(0);
+    // a peak is the largest sample within a quarter period either side (robust to noise)
+    let half = ((0.25 / (fft_f * dt)).round() as usize).max(1);
+    let mut peaks: Vec<(f64, f64)> = vec![];
+    for i in start.max(1)..n - 1 {
+        let (lo, hi) = (i.saturating_sub(half), (i + half).min(n - 1));
+        if y[i] > 0.0 && y[lo..=hi].iter().all(|&v| v <= y[i]) && y[i] > y[i + 1] {
+            let (p, q, r) = (y[i - 1], y[i], y[i + 1]);
+            let d = p - 2.0 * q + r;
+            let s = if d != 0.0 {
+                (0.5 * (p - r) / d).clamp(-0.5, 0.5)
+            } else {
+                0.0
+            };
+            peaks.push((t[i] + s * dt, q - 0.25 * (p - r) * s));
+        }
+    }
+    let first = peaks.first().map_or(0.0, |p| p.1);
+    let used: Vec<(f64, f64)> = peaks
+        .into_iter()
+        .take_while(|p| p.1 > 0.05 * first)
+        .collect();
+    if used.len() < 3 {
+        return Err(SimError::Data {
+            file: "signal".into(),
+            line: None,
+            message: format!(
+                "found {} usable peaks of a decay; need at least 3",
+                used.len()
+            ),
+        });
+    }
+    let np = used.len();
+    let periods: Vec<f64> = used.windows(2).map(|w| w[1].0 - w[0].0).collect();
+    let tp = periods.iter().sum::<f64>() / periods.len() as f64;
+    let sd_tp = if periods.len() > 1 {
+        (periods.iter().map(|p| (p - tp).powi(2)).sum::<f64>() / (periods.len() - 1) as f64).sqrt()
+            / (periods.len() as f64).sqrt()
+    } else {
+        0.0
+    };
+    let fd = 1.0 / tp;
+    let wd = std::f64::consts::TAU * fd;
+    let delta = (used[0].1 / used[np - 1].1).ln() / (np - 1) as f64;
+    let zeta_ld = delta / (4.0 * std::f64::consts::PI.powi(2) + delta * delta).sqrt();
+    // ln a = c0 - sigma t, weighted by a^2 (noise of ln a grows as 1/a)
+    let wsum: f64 = used.iter().map(|p| p.1 * p.1).sum();
+    let tm = used.iter().map(|p| p.1 * p.1 * p.0).sum::<f64>() / wsum;
+    let lm = used.iter().map(|p| p.1 * p.1 * p.1.ln()).sum::<f64>() / wsum;
+    let sxx: f64 = used.iter().map(|p| p.1 * p.1 * (p.0 - tm).powi(2)).sum();
+    let sxy: f64 = used
+        .iter()
+        .map(|p| p.1 * p.1 * (p.0 - tm) * (p.1.ln() - lm))
+        .sum();
+    let sigma = -sxy / sxx;
+    let resid: f64 = used
+        .iter()
+        .map(|p| p.1 * p.1 * (p.1.ln() - lm + sigma * (p.0 - tm)).powi(2))
+        .sum();
+    let sd_sigma = if np > 2 {
+        (resid / (np - 2) as f64 / sxx).sqrt()
+    } else {
+        0.0
+    };
+    let zeta_env = sigma / (sigma * sigma + wd * wd).sqrt();
+    let dzeta = wd * wd / (sigma * sigma + wd * wd).powf(1.5);
+    Ok(Identified {
+        fft_frequency_hz: fft_f,
+        damped_frequency_hz: fd,
+        damped_frequency_sd_hz: sd_tp / (tp * tp),
+        natural_frequency_hz: fd / (1.0 - zeta_env * zeta_env).max(1e-12).sqrt(),
+        zeta_log_decrement: zeta_ld,
+        zeta_envelope: zeta_env,
+        zeta_envelope_sd: dzeta * sd_sigma,
+        peaks: np,
+    })
+}
