@@ -1,8 +1,62 @@
-//! The `mrarm` binary: a subcommand runs batch work; without one it prints help.
+//! The `mrarm` binary: a subcommand runs batch work; without one it opens the desktop app
+//! (with the `app` feature) or prints help.
 
-use clap::Parser;
-
+#[cfg(not(target_arch = "wasm32"))]
 fn main() {
+    use clap::Parser;
     let cli = mrarm::cli::Cli::parse();
+    #[cfg(feature = "app")]
+    if cli.command.is_none() {
+        std::process::exit(run_desktop());
+    }
     std::process::exit(mrarm::cli::main_with(cli));
+}
+
+/// Opens the desktop app; returns the exit code.
+#[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+fn run_desktop() -> i32 {
+    let options = eframe::NativeOptions {
+        viewport: eframe::egui::ViewportBuilder::default()
+            .with_inner_size([1400.0, 900.0])
+            .with_title("mrarm"),
+        ..Default::default()
+    };
+    let result = eframe::run_native(
+        "mrarm",
+        options,
+        Box::new(|cc| Ok(Box::new(mrarm::app::MrArmApp::new(cc, &[])))),
+    );
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: cannot open the desktop app: {e}");
+            2
+        }
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    mrarm::app::web::start();
+}
+
+/// Test hook (browser): the app's state as JSON: time, dC, metrics, parameters, widget rectangles.
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn mrarm_state() -> String {
+    mrarm::app::web::state_json()
+}
+
+/// Test hook (browser): sets a scenario key, e.g. `mrarm_set("control.current1", "2.0")`.
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn mrarm_set(key: &str, value: &str) {
+    mrarm::app::web::set(key, value)
+}
+
+/// The panic message, if the app panicked (the page polls it to show a readable message).
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn mrarm_panic() -> Option<String> {
+    mrarm::app::web::panic_message()
 }

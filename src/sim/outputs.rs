@@ -56,6 +56,8 @@ pub struct Sample {
     pub acc_c: [f64; 2],
     /// Quarter car: acceleration of the sprung mass [m/s^2].
     pub body_acc: f64,
+    /// Road-wheel displacements from their static heights [m] (0 with prescribed motion).
+    pub z_w: [f64; MAX_WHEELS],
 }
 
 /// CSV columns of the quarter car: time, road x and height under the wheel centre, sprung and
@@ -122,6 +124,9 @@ impl Sample {
             body_acc: p.ddq[0],
             ..Sample::default()
         };
+        for i in 0..lay.wheels {
+            out.z_w[i] = state.y[lay.wheel + i];
+        }
         if model.quarter_car.is_some() {
             out.b = [0.0; 2];
             out.c = [0.0; 2];

@@ -39,6 +39,12 @@ impl Simulation {
         }
     }
 
+    /// Makes the next output sample the first at or after `t` [s] (after the state was set by hand).
+    pub fn skip_outputs_before(&mut self, t: f64) {
+        self.outputs_done = (t / self.model.output_period - 1e-9).ceil().max(0.0) as u64;
+        self.state.samples = (t / self.model.controller.period - 1e-9).ceil().max(0.0) as u64;
+    }
+
     /// Simulated time [s].
     pub fn time(&self) -> f64 {
         self.state.t

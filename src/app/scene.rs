@@ -1,0 +1,395 @@
+//! What the scene shows, as plain primitives in world coordinates [m]: the road, the tracked
+//! chassis and the arm with its dampers. Built from the model and one output sample; the renderer
+//! knows nothing of the simulation.
+
+use crate::sim::model::Model;
+use crate::sim::outputs::Sample;
+use crate::sim::road::Road;
+use glam::DVec2;
+
+/// A primitive: drawn as a signed-distance shape, antialiased in the fragment shader.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Prim {
+    /// Filled disc.
+    Circle {
+        /// Centre [m].
+        c: [f32; 2],
+        /// Radius [m].
+        r: f32,
+        /// Linear RGBA.
+        color: [f32; 4],
+    },
+    /// Capsule from `a` to `b` with half-width `w` (a thick line with round ends).
+    Segment {
+        /// Start [m].
+        a: [f32; 2],
+        /// End [m].
+        b: [f32; 2],
+        /// Half-width [m].
+        w: f32,
+        /// Linear RGBA.
+        color: [f32; 4],
+    },
+    /// Box with centre `c`, half extents `h` and rotation `angle` [rad].
+    Box {
+        /// Centre [m].
+        c: [f32; 2],
+        /// Half extents [m].
+        h: [f32; 2],
+        /// Rotation [rad].
+        angle: f32,
+        /// Linear RGBA.
+        color: [f32; 4],
+    },
+}
+
+/// A text label at a world position.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// Position [m].
+    pub at: [f32; 2],
+    /// Text.
+    pub text: String,
+}
+
+/// How to draw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewOptions {
+    /// Deflection magnification of the arm's joint deviations (1 = true scale).
+    pub magnification: f64,
+    /// Draw the nominal (q = 0) arm as a ghost.
+    pub ghost: bool,
+    /// Force at which the dampers' colour saturates [N].
+    pub force_scale: f64,
+    /// Visible world x range [m] (for the road).
+    pub x_range: [f64; 2],
+}
+
+/// Everything to draw.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    /// Back to front.
+    pub prims: Vec<Prim>,
+    /// Labels.
+    pub labels: Vec<Label>,
+    /// Where the camera should look [m].
+    pub focus: [f64; 2],
+}
+
+const GROUND: [f32; 4] = [0.36, 0.30, 0.24, 1.0];
+const SURFACE: [f32; 4] = [0.20, 0.16, 0.12, 1.0];
+const HULL: [f32; 4] = [0.30, 0.40, 0.28, 1.0];
+const HULL_DARK: [f32; 4] = [0.18, 0.24, 0.17, 1.0];
+const WHEEL: [f32; 4] = [0.12, 0.12, 0.13, 1.0];
+const HUB: [f32; 4] = [0.55, 0.56, 0.58, 1.0];
+const TRACK: [f32; 4] = [0.08, 0.08, 0.08, 1.0];
+const LINK: [f32; 4] = [0.93, 0.63, 0.13, 1.0];
+const JOINT: [f32; 4] = [0.15, 0.15, 0.18, 1.0];
+const MASS: [f32; 4] = [0.80, 0.22, 0.20, 1.0];
+const GHOST: [f32; 4] = [0.9, 0.9, 0.95, 0.28];
+const ROD: [f32; 4] = [0.85, 0.86, 0.88, 1.0];
+
+fn v(p: DVec2) -> [f32; 2] {
+    [p.x as f32, p.y as f32]
+}
+
+/// Colour of a damper body for force `f` at scale `scale`: grey-blue at rest to red at the scale.
+pub fn damper_color(f: f64, scale: f64) -> [f32; 4] {
+    let s = (f.abs() / scale.max(1e-9)).clamp(0.0, 1.0) as f32;
+    [0.25 + 0.7 * s, 0.35 + 0.1 * (1.0 - s), 0.75 - 0.6 * s, 1.0]
+}
+
+/// Builds the scene of a robot model at one sample.
+pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
+    let mut sc = Scene::default();
+    road(
+        &model.road,
+        model.chassis.wheel_radius,
+        opt.x_range,
+        &mut sc,
+    );
+    if model.quarter_car.is_some() {
+        quarter_car(model, s, &mut sc);
+        return sc;
+    }
+    let ch = &model.chassis;
+    let r = ch.wheel_radius;
+    let theta = s.theta;
+    let rot = DVec2::from_angle(theta);
+    let x_hull = s.x_a - (ch.hinge[0] * theta.cos() - ch.hinge[1] * theta.sin());
+    let o = DVec2::new(x_hull, model.cg_height + s.z_hull);
+    let to_world = |p: DVec2| o + rot.rotate(p);
+    sc.focus = [o.x, model.cg_height + 0.25];
+
+    // wheels: centres follow the wheel states (contact load gives the deflection of the track)
+    let lo = ch.stations.iter().cloned().fold(f64::MAX, f64::min);
+    let hi = ch.stations.iter().cloned().fold(f64::MIN, f64::max);
+    let wheel_z: Vec<f64> = if model.motion.is_none() {
+        (0..model.layout.wheels).map(|i| r + s.z_w[i]).collect()
+    } else {
+        ch.stations
+            .iter()
+            .map(|a| r + (to_world(DVec2::new(*a, 0.0)).y - model.cg_height))
+            .collect()
+    };
+    let centres: Vec<DVec2> = ch
+        .stations
+        .iter()
+        .zip(&wheel_z)
+        .map(|(a, z)| DVec2::new(x_hull + a, *z))
+        .collect();
+    // hull body, resting above the wheels
+    let bottom = r + 0.04 - model.cg_height;
+    let (x0, x1) = (lo - r - 0.10, hi + r + 0.10);
+    let hull_c = to_world(DVec2::new(0.5 * (x0 + x1), bottom + 0.13));
+    sc.prims.push(Prim::Box {
+        c: v(hull_c),
+        h: [0.5 * (x1 - x0) as f32, 0.13],
+        angle: theta as f32,
+        color: HULL,
+    });
+    sc.prims.push(Prim::Box {
+        c: v(to_world(DVec2::new(0.5 * (x0 + x1), bottom + 0.245))),
+        h: [0.5 * (x1 - x0) as f32 - 0.02, 0.015],
+        angle: theta as f32,
+        color: HULL_DARK,
+    });
+    // sprocket (rear) and idler (front), raised, fixed to the hull
+    let sprocket = to_world(DVec2::new(lo - 0.16, bottom + 0.02));
+    let idler = to_world(DVec2::new(hi + 0.16, bottom + 0.02));
+    let rs = (r * 0.9) as f32;
+    // track belt: lower run under the wheels, upper run over the sprocket and idler
+    let tw = 0.012f32;
+    let under: Vec<DVec2> = centres.iter().map(|c| *c - DVec2::new(0.0, r)).collect();
+    let top_s = sprocket + rot.rotate(DVec2::new(0.0, rs as f64));
+    let top_i = idler + rot.rotate(DVec2::new(0.0, rs as f64));
+    let mut belt = vec![top_s];
+    belt.push(sprocket - rot.rotate(DVec2::new(rs as f64 * 0.7, 0.0)));
+    belt.push(under[0] - DVec2::new(0.02, 0.0));
+    belt.extend(under.iter().copied());
+    belt.push(under[under.len() - 1] + DVec2::new(0.02, 0.0));
+    belt.push(idler + rot.rotate(DVec2::new(rs as f64 * 0.7, 0.0)));
+    belt.push(top_i);
+    belt.push(top_s);
+    for w in belt.windows(2) {
+        sc.prims.push(Prim::Segment {
+            a: v(w[0]),
+            b: v(w[1]),
+            w: tw,
+            color: TRACK,
+        });
+    }
+    // track shoes moving with the belt: marks spaced `pitch` along the polyline, shifted by the distance driven
+    let pitch = 0.06;
+    let lengths: Vec<f64> = belt.windows(2).map(|w| (w[1] - w[0]).length()).collect();
+    let total: f64 = lengths.iter().sum();
+    let shift = (s.x_a).rem_euclid(pitch);
+    let mut d = shift;
+    while d < total {
+        let (mut acc, mut k) = (0.0, 0);
+        while k < lengths.len() && acc + lengths[k] < d {
+            acc += lengths[k];
+            k += 1;
+        }
+        if k < lengths.len() && lengths[k] > 0.0 {
+            let p = belt[k] + (belt[k + 1] - belt[k]) * ((d - acc) / lengths[k]);
+            sc.prims.push(Prim::Circle {
+                c: v(p),
+                r: 0.011,
+                color: [0.32, 0.32, 0.32, 1.0],
+            });
+        }
+        d += pitch;
+    }
+    for p in [sprocket, idler] {
+        sc.prims.push(Prim::Circle {
+            c: v(p),
+            r: rs,
+            color: WHEEL,
+        });
+        sc.prims.push(Prim::Circle {
+            c: v(p),
+            r: rs * 0.35,
+            color: HUB,
+        });
+    }
+    for c in &centres {
+        sc.prims.push(Prim::Circle {
+            c: v(*c),
+            r: r as f32 - 0.004,
+            color: WHEEL,
+        });
+        sc.prims.push(Prim::Circle {
+            c: v(*c),
+            r: r as f32 * 0.35,
+            color: HUB,
+        });
+    }
+
+    // the arm, its deviations magnified
+    let arm = &model.arm;
+    let a = DVec2::new(s.x_a, model.hinge_height() + s.z_a);
+    let k = opt.magnification;
+    let shown = arm.pose([a.x, a.y], theta, [s.q[0] * k, s.q[1] * k]);
+    let (b, c) = (DVec2::from(shown.b), DVec2::from(shown.c));
+    if opt.ghost {
+        let nominal = arm.pose([a.x, a.y], theta, [0.0, 0.0]);
+        for (p, q) in [
+            (a, DVec2::from(nominal.b)),
+            (DVec2::from(nominal.b), DVec2::from(nominal.c)),
+        ] {
+            sc.prims.push(Prim::Segment {
+                a: v(p),
+                b: v(q),
+                w: 0.018,
+                color: GHOST,
+            });
+        }
+    }
+    // dampers: body end on the preceding body, rod end on the lever; cylinder then rod
+    let joints = [(a, theta), (b, shown.p1)];
+    for kd in 0..2 {
+        if matches!(model.dampers[kd].kind, crate::sim::damper::DamperKind::None) {
+            continue;
+        }
+        let mount = &model.mounts[kd];
+        let (joint, frame) = joints[kd];
+        let lever_nominal = if kd == 0 { arm.alpha1 } else { arm.alpha2 };
+        // the preceding body's frame with the lever's nominal direction along +x
+        let base = DVec2::from_angle(frame + lever_nominal);
+        let body = joint + base.rotate(DVec2::from(mount.body_end()));
+        let lever_dir = DVec2::from_angle(if kd == 0 { shown.p1 } else { shown.p2 });
+        let rod_end = joint + lever_dir * mount.distance;
+        let axis = rod_end - body;
+        let len = axis.length().max(1e-6);
+        let cyl_end = body + axis / len * (0.6 * mount.length);
+        sc.prims.push(Prim::Segment {
+            a: v(body),
+            b: v(cyl_end),
+            w: 0.022,
+            color: damper_color(s.r[kd], opt.force_scale),
+        });
+        sc.prims.push(Prim::Segment {
+            a: v(cyl_end),
+            b: v(rod_end),
+            w: 0.008,
+            color: ROD,
+        });
+        sc.prims.push(Prim::Circle {
+            c: v(body),
+            r: 0.012,
+            color: JOINT,
+        });
+    }
+    for (p, q) in [(a, b), (b, c)] {
+        sc.prims.push(Prim::Segment {
+            a: v(p),
+            b: v(q),
+            w: 0.024,
+            color: LINK,
+        });
+    }
+    sc.prims.push(Prim::Circle {
+        c: v(a),
+        r: 0.035,
+        color: JOINT,
+    });
+    let mass_r = |m: f64| (0.025 + 0.012 * m.cbrt()) as f32;
+    sc.prims.push(Prim::Circle {
+        c: v(b),
+        r: mass_r(arm.m_b),
+        color: MASS,
+    });
+    sc.prims.push(Prim::Circle {
+        c: v(c),
+        r: mass_r(arm.m_c),
+        color: MASS,
+    });
+    for (p, t) in [(a, "A"), (b, "B"), (c, "C")] {
+        sc.labels.push(Label {
+            at: v(p + DVec2::new(0.04, 0.05)),
+            text: t.into(),
+        });
+    }
+    sc
+}
+
+fn quarter_car(model: &Model, s: &Sample, sc: &mut Scene) {
+    let r = model.chassis.wheel_radius;
+    let x = s.x_a;
+    let zu = r + s.q[1];
+    let zs = r + 0.35 + s.q[0];
+    sc.focus = [x, 0.35];
+    sc.prims.push(Prim::Circle {
+        c: [x as f32, zu as f32],
+        r: r as f32,
+        color: WHEEL,
+    });
+    sc.prims.push(Prim::Segment {
+        a: [x as f32, zu as f32],
+        b: [x as f32, zs as f32],
+        w: 0.02,
+        color: damper_color(s.r[0], 500.0),
+    });
+    sc.prims.push(Prim::Box {
+        c: [x as f32, zs as f32 + 0.06],
+        h: [0.18, 0.06],
+        angle: 0.0,
+        color: HULL,
+    });
+}
+
+fn road(road: &Road, r: f64, x: [f64; 2], sc: &mut Scene) {
+    let (lo, hi) = (x[0] as f32, x[1] as f32);
+    match road {
+        Road::Rects(rs) => {
+            sc.prims.push(Prim::Box {
+                c: [0.5 * (lo + hi), -5.0],
+                h: [0.5 * (hi - lo), 5.0],
+                angle: 0.0,
+                color: GROUND,
+            });
+            for q in rs.iter().filter(|q| q.x1 >= x[0] && q.x0 <= x[1]) {
+                sc.prims.push(Prim::Box {
+                    c: [0.5 * (q.x0 + q.x1) as f32, 0.5 * q.h as f32],
+                    h: [0.5 * (q.x1 - q.x0) as f32, 0.5 * q.h as f32],
+                    angle: 0.0,
+                    color: GROUND,
+                });
+            }
+            sc.prims.push(Prim::Segment {
+                a: [lo, 0.0],
+                b: [hi, 0.0],
+                w: 0.004,
+                color: SURFACE,
+            });
+        }
+        Road::Grid(_) => {
+            let n = 400;
+            let pts: Vec<[f32; 2]> = (0..=n)
+                .map(|i| {
+                    let xx = x[0] + (x[1] - x[0]) * i as f64 / n as f64;
+                    [xx as f32, road.ground(xx) as f32]
+                })
+                .collect();
+            for w in pts.windows(2) {
+                // fill under the profile with thin columns down to 1 m below, then the surface line
+                let (a, b) = (w[0], w[1]);
+                let top = a[1].max(b[1]);
+                sc.prims.push(Prim::Box {
+                    c: [0.5 * (a[0] + b[0]), 0.5 * (top - 10.0)],
+                    h: [0.5 * (b[0] - a[0]) + 1e-3, 0.5 * (top + 10.0)],
+                    angle: 0.0,
+                    color: GROUND,
+                });
+                sc.prims.push(Prim::Segment {
+                    a,
+                    b,
+                    w: 0.004,
+                    color: SURFACE,
+                });
+            }
+        }
+    }
+    let _ = r;
+}

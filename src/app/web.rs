@@ -1,0 +1,205 @@
+//! The browser entry: starts the app on the page's canvas, reads scenario keys from the URL
+//! query, shows a readable message on the page when the app cannot start or panics, and keeps the
+//! small state exchange behind the JavaScript test hooks (exported from the binary's `main.rs`).
+
+use super::MrArmApp;
+use std::cell::RefCell;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+#[derive(Default)]
+struct Shared {
+    state_json: String,
+    pending: Vec<String>,
+    picked: Option<(String, String)>,
+    runner: Option<eframe::WebRunner>,
+}
+
+thread_local! {
+    static SHARED: RefCell<Shared> = RefCell::new(Shared::default());
+}
+
+fn document() -> Option<web_sys::Document> {
+    web_sys::window()?.document()
+}
+
+/// Shows `text` in the page's message box (and hides the loading indicator).
+pub fn show_message(text: &str) {
+    if let Some(doc) = document() {
+        if let Some(el) = doc.get_element_by_id("mrarm_message") {
+            el.set_text_content(Some(text));
+            let _ = el.set_attribute("style", "display:block");
+        }
+        if let Some(el) = doc.get_element_by_id("mrarm_loading") {
+            let _ = el.set_attribute("style", "display:none");
+        }
+    }
+}
+
+/// The scenario overrides in the URL query (`?terrain.height=0.08&damper1.current=1.0`).
+pub fn url_overrides() -> Vec<String> {
+    let search = web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .unwrap_or_default();
+    search
+        .trim_start_matches('?')
+        .split('&')
+        .filter(|p| p.contains('='))
+        .map(|p| js_sys_decode(p))
+        .collect()
+}
+
+fn js_sys_decode(s: &str) -> String {
+    // percent-decoding of the few characters scenario values use
+    let mut out = Vec::new();
+    let b = s.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' && i + 2 < b.len() + 0 && i + 2 <= b.len() - 1 {
+            if let Ok(v) = u8::from_str_radix(&s[i + 1..i + 3], 16) {
+                out.push(v);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(if b[i] == b'+' { b' ' } else { b[i] });
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Starts the app on the canvas `mrarm_canvas`.
+pub fn start() {
+    let overrides = url_overrides();
+    let Some(canvas) = document()
+        .and_then(|d| d.get_element_by_id("mrarm_canvas"))
+        .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+    else {
+        show_message("mrarm: the page has no canvas `mrarm_canvas`.");
+        return;
+    };
+    let runner = eframe::WebRunner::new();
+    SHARED.with(|s| s.borrow_mut().runner = Some(runner.clone()));
+    wasm_bindgen_futures::spawn_local(async move {
+        let result = runner
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(move |cc| Ok(Box::new(MrArmApp::new(cc, &overrides)))),
+            )
+            .await;
+        match result {
+            Ok(()) => {
+                if let Some(el) = document().and_then(|d| d.get_element_by_id("mrarm_loading")) {
+                    let _ = el.set_attribute("style", "display:none");
+                }
+            }
+            Err(e) => show_message(&format!(
+                "mrarm could not start: {}. The simulator needs WebGPU or WebGL2; try a current Chrome, Edge or Firefox.",
+                e.as_string().unwrap_or_else(|| format!("{e:?}"))
+            )),
+        }
+    });
+}
+
+/// A panic message, if the app has panicked (polled by the page).
+pub fn panic_message() -> Option<String> {
+    SHARED.with(|s| {
+        let s = s.borrow();
+        let r = s.runner.as_ref()?;
+        r.panic_summary().map(|p| p.message())
+    })
+}
+
+/// The app's state as JSON (test hook).
+pub fn state_json() -> String {
+    SHARED.with(|s| s.borrow().state_json.clone())
+}
+
+/// Queues a scenario override `key=value` (test hook); applied at the next frame.
+pub fn set(key: &str, value: &str) {
+    SHARED.with(|s| s.borrow_mut().pending.push(format!("{key}={value}")));
+}
+
+/// Once per frame: applies queued overrides and picked files, publishes the state, opens the file
+/// picker when asked.
+pub fn exchange(app: &mut MrArmApp) {
+    let (pending, picked) = SHARED.with(|s| {
+        let mut s = s.borrow_mut();
+        (std::mem::take(&mut s.pending), s.picked.take())
+    });
+    if !pending.is_empty() {
+        match app.live.scenario.with_overrides(&pending) {
+            Ok(sc) => app.live.apply(sc),
+            Err(e) => app.live.error = Some(e.to_string()),
+        }
+    }
+    if let Some((name, text)) = picked {
+        super::controls::open_text(&mut app.live, &name, &text);
+    }
+    if std::mem::take(&mut app.controls.pick_file) {
+        open_picker();
+    }
+    let s = app.live.latest();
+    let sum = app.live.summary();
+    let (med, p95) = app.frame_times.median_p95();
+    let widgets: serde_json::Map<String, serde_json::Value> = app
+        .controls
+        .rects
+        .iter()
+        .map(|(k, r)| {
+            (
+                k.clone(),
+                serde_json::json!([r.min.x, r.min.y, r.width(), r.height()]),
+            )
+        })
+        .collect();
+    let sc = &app.live.scenario;
+    let json = serde_json::json!({
+        "t": s.t,
+        "frames": app.frames,
+        "dC": s.d_c,
+        "rms_dC": sum.rms_d_c,
+        "peak_dC": sum.peak_d_c,
+        "error": app.live.error,
+        "wgpu": app.wgpu_ready,
+        "frame_ms": [med, p95],
+        "params": {
+            "terrain.height": sc.terrain.height,
+            "chassis.speed": sc.chassis.speed,
+            "control.current1": sc.control.current1,
+            "control.current2": sc.control.current2,
+            "arm.c1": sc.arm.c1,
+        },
+        "widgets": widgets,
+    });
+    SHARED.with(|s| s.borrow_mut().state_json = json.to_string());
+}
+
+fn open_picker() {
+    let Some(doc) = document() else { return };
+    let Ok(el) = doc.create_element("input") else {
+        return;
+    };
+    let Ok(input) = el.dyn_into::<web_sys::HtmlInputElement>() else {
+        return;
+    };
+    input.set_type("file");
+    input.set_accept(".toml,.csv");
+    let handle = input.clone();
+    let on_change = Closure::<dyn FnMut()>::new(move || {
+        if let Some(file) = handle.files().and_then(|f| f.get(0)) {
+            let name = file.name();
+            let promise = file.text();
+            wasm_bindgen_futures::spawn_local(async move {
+                if let Ok(text) = wasm_bindgen_futures::JsFuture::from(promise).await {
+                    let text = text.as_string().unwrap_or_default();
+                    SHARED.with(|s| s.borrow_mut().picked = Some((name, text)));
+                }
+            });
+        }
+    });
+    input.set_onchange(Some(on_change.as_ref().unchecked_ref()));
+    on_change.forget();
+    input.click();
+}
