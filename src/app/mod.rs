@@ -60,17 +60,19 @@ pub struct MrArmApp {
     pub frames: u64,
     /// Whether the custom wgpu scene could be set up.
     pub wgpu_ready: bool,
+    /// The graphics backend in use (e.g. `BrowserWebGpu`, `Gl`, `Vulkan`).
+    pub backend: String,
 }
 
 impl MrArmApp {
     /// Creates the app with `overrides` (`key=value`) applied to the default preset.
     pub fn new(cc: &eframe::CreationContext<'_>, overrides: &[String]) -> MrArmApp {
-        let wgpu_ready = match &cc.wgpu_render_state {
+        let (wgpu_ready, backend) = match &cc.wgpu_render_state {
             Some(rs) => {
                 render::ScenePipeline::install(rs);
-                true
+                (true, format!("{:?}", rs.adapter.get_info().backend))
             }
-            None => false,
+            None => (false, "none".to_string()),
         };
         cc.egui_ctx.set_visuals(egui::Visuals::dark());
         let mut live = LiveSim::default_preset();
@@ -90,6 +92,7 @@ impl MrArmApp {
             frame_times: FrameTimes::default(),
             frames: 0,
             wgpu_ready,
+            backend,
         }
     }
 

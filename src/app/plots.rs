@@ -25,7 +25,11 @@ impl Plots {
         let plot = |id: &str, unit: &str| {
             Plot::new(id.to_string())
                 .height(h)
-                .legend(Legend::default())
+                .legend(
+                    Legend::default()
+                        .position(egui_plot::Corner::LeftTop)
+                        .background_alpha(0.6),
+                )
                 .link_axis(group, [true, false])
                 .link_cursor(group, [true, false])
                 .x_axis_label("t [s]")

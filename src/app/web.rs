@@ -163,6 +163,7 @@ pub fn exchange(app: &mut MrArmApp) {
         "peak_dC": sum.peak_d_c,
         "error": app.live.error,
         "wgpu": app.wgpu_ready,
+        "backend": app.backend,
         "frame_ms": [med, p95],
         "params": {
             "terrain.height": sc.terrain.height,
