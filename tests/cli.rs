@@ -258,6 +258,35 @@ fn help_everywhere() {
         assert!(out.status.success(), "{args:?}");
         assert!(String::from_utf8(out.stdout).unwrap().contains("Usage"));
     }
+    let listed = String::from_utf8(mrarm(&["--help"]).stdout).unwrap();
+    for sub in [
+        "simulate", "damper", "presets", "laws", "modes", "frf", "identify", "sweep", "fluid",
+    ] {
+        assert!(listed.contains(sub), "--help lacks {sub}");
+    }
+}
+
+/// Without a subcommand mrarm opens the desktop app; with no display it says so and exits.
+#[cfg(feature = "app")]
+#[test]
+fn bare_mrarm_without_a_display_explains_itself() {
+    let out = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("cannot open the desktop app") && err.contains("DISPLAY"),
+        "{err}"
+    );
+}
+
+/// Without the app, mrarm without a subcommand prints its help.
+#[cfg(not(feature = "app"))]
+#[test]
+fn bare_mrarm_prints_help() {
     let bare = mrarm(&[]);
     assert!(bare.status.success());
     assert!(String::from_utf8(bare.stdout).unwrap().contains("simulate"));
