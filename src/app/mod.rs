@@ -119,19 +119,10 @@ impl MrArmApp {
         let sample = self.live.latest();
         let model = self.live.model();
         let half_w = rect.width() as f64 / self.view.zoom as f64 * 0.5;
-        let probe = scene::build(
-            model,
-            &sample,
-            &ViewOptions {
-                magnification: self.view.magnification,
-                ghost: self.view.ghost,
-                force_scale: 150.0,
-                x_range: [0.0, 0.0],
-            },
-        );
+        let focus = scene::focus(model, &sample);
         let center = [
-            probe.focus[0] + self.view.pan.x as f64,
-            probe.focus[1] + self.view.pan.y as f64,
+            focus[0] + self.view.pan.x as f64,
+            focus[1] + self.view.pan.y as f64,
         ];
         let opts = ViewOptions {
             magnification: self.view.magnification,

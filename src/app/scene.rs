@@ -99,6 +99,18 @@ pub fn damper_color(f: f64, scale: f64) -> [f32; 4] {
     [0.25 + 0.7 * s, 0.35 + 0.1 * (1.0 - s), 0.75 - 0.6 * s, 1.0]
 }
 
+/// Where the camera should look at this sample [m]: above the hull, or the quarter car's body.
+pub fn focus(model: &Model, s: &Sample) -> [f64; 2] {
+    if model.quarter_car.is_some() {
+        return [s.x_a, 0.35];
+    }
+    let ch = &model.chassis;
+    [
+        s.x_a - (ch.hinge[0] * s.theta.cos() - ch.hinge[1] * s.theta.sin()),
+        model.cg_height + 0.25,
+    ]
+}
+
 /// Builds the scene of a robot model at one sample.
 pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
     let mut sc = Scene::default();
@@ -119,7 +131,7 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
     let x_hull = s.x_a - (ch.hinge[0] * theta.cos() - ch.hinge[1] * theta.sin());
     let o = DVec2::new(x_hull, model.cg_height + s.z_hull);
     let to_world = |p: DVec2| o + rot.rotate(p);
-    sc.focus = [o.x, model.cg_height + 0.25];
+    sc.focus = focus(model, s);
 
     // wheels: centres follow the wheel states (contact load gives the deflection of the track)
     let lo = ch.stations.iter().cloned().fold(f64::MAX, f64::min);
@@ -319,7 +331,7 @@ fn quarter_car(model: &Model, s: &Sample, sc: &mut Scene) {
     let x = s.x_a;
     let zu = r + s.q[1];
     let zs = r + 0.35 + s.q[0];
-    sc.focus = [x, 0.35];
+    sc.focus = focus(model, s);
     sc.prims.push(Prim::Circle {
         c: [x as f32, zu as f32],
         r: r as f32,
