@@ -45,18 +45,19 @@ pub fn url_overrides() -> Vec<String> {
         .trim_start_matches('?')
         .split('&')
         .filter(|p| p.contains('='))
-        .map(|p| js_sys_decode(p))
+        .map(percent_decode)
         .collect()
 }
 
-fn js_sys_decode(s: &str) -> String {
+fn percent_decode(s: &str) -> String {
     // percent-decoding of the few characters scenario values use
     let mut out = Vec::new();
     let b = s.as_bytes();
     let mut i = 0;
     while i < b.len() {
-        if b[i] == b'%' && i + 2 < b.len() + 0 && i + 2 <= b.len() - 1 {
-            if let Ok(v) = u8::from_str_radix(&s[i + 1..i + 3], 16) {
+        if b[i] == b'%' && i + 2 < b.len() {
+            let hex = std::str::from_utf8(&b[i + 1..i + 3]).ok();
+            if let Some(v) = hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
                 out.push(v);
                 i += 3;
                 continue;
