@@ -165,9 +165,10 @@ impl Sample {
         Sample::columns(model.chassis.stations.len())
     }
 
-    /// The values in the order of [`Sample::columns_of`].
-    pub fn values_of(&self, model: &Model) -> Vec<f64> {
-        if model.quarter_car.is_some() {
+    /// The values in the order of [`Sample::columns_of`] (`quarter_car`: the model is the two-mass
+    /// oscillator).
+    pub fn values_of(&self, quarter_car: bool) -> Vec<f64> {
+        if quarter_car {
             return vec![
                 self.t,
                 self.x_a,
