@@ -107,7 +107,11 @@ impl ArmModel {
 
     /// Mass matrix `[M11, M12, M22]` [kg m^2] at elbow deviation `q2` [rad].
     pub fn mass_matrix(&self, q2: f64) -> [f64; 3] {
-        let cs = (self.alpha2 + q2).cos();
+        self.mass_matrix_cos((self.alpha2 + q2).cos())
+    }
+
+    /// Mass matrix `[M11, M12, M22]` [kg m^2] for `cs = cos(alpha2 + q2)`.
+    fn mass_matrix_cos(&self, cs: f64) -> [f64; 3] {
         let (l1, l2, mb, mc) = (self.l1, self.l2, self.m_b, self.m_c);
         [
             (mb + mc) * l1 * l1 + mc * l2 * l2 + 2.0 * mc * l1 * l2 * cs,
@@ -169,10 +173,7 @@ impl ArmModel {
             - mb * l1 * n1_b
             - mc * (l1 * n1_c + l2 * n2_c);
         let f2 = tau_d[1] + self.tau20 - self.c2 * q[1] - self.b2 * dq[1] - mc * l2 * n2_c;
-        let cs = elbow.1;
-        let m11 = (mb + mc) * l1 * l1 + mc * l2 * l2 + 2.0 * mc * l1 * l2 * cs;
-        let m12 = mc * l2 * (l2 + l1 * cs);
-        let m22 = mc * l2 * l2;
+        let [m11, m12, m22] = self.mass_matrix_cos(elbow.1);
         let det = m11 * m22 - m12 * m12;
         [(m22 * f1 - m12 * f2) / det, (m11 * f2 - m12 * f1) / det]
     }
