@@ -2,19 +2,15 @@
 
 use mrarm::sim::damper::bingham::Bingham;
 use mrarm::sim::damper::fluid::Fluid;
-use mrarm::sim::damper::Damper;
-use mrarm::sim::scenario::{DamperConfig, DamperModel};
+use mrarm::sim::damper::{Damper, DamperKind, DamperModel, Viscous};
 use mrarm::sim::stroke::{drive, stroke_test, StrokePoint, StrokeTest};
 
 use proptest::prelude::*;
 
-fn damper(model: DamperModel, extra: impl FnOnce(&mut DamperConfig)) -> Damper {
-    let mut cfg = DamperConfig {
-        model,
-        ..DamperConfig::default()
-    };
-    extra(&mut cfg);
-    Damper::from_config(&cfg)
+fn damper(model: DamperModel, extra: impl FnOnce(&mut Damper)) -> Damper {
+    let mut d = Damper::of(model);
+    extra(&mut d);
+    d
 }
 
 fn spencer_loop(volts: f64) -> Vec<StrokePoint> {
@@ -52,8 +48,8 @@ fn bingham_force_matches_hand_calculation() {
     // v = 0.05 m/s: Q = 1.31947e-5 m^3/s; c = 2.07 + 12 Q eta / (12 Q eta + 0.8 w h^2 tau) = 2.08563
     // dP = 12 eta Q Lg / (w h^3) + c tau Lg / h = 2.66358e5 Pa
     // R = A_p dP tanh(v / 1 mm/s) + 5 N seal = 70.290 + 5.000 = 75.290 N
-    let b = Bingham::from_config(&DamperConfig::default());
-    assert!((b.area - 2.63894e-4).abs() < 1e-9);
+    let b = Bingham::default();
+    assert!((b.area() - 2.63894e-4).abs() < 1e-9);
     assert!((b.field(1.0) - 75e3).abs() < 1e-9);
     let r = b.force(0.05, 1.0, 0.112);
     assert!((r - 75.290).abs() < 0.005, "R = {r} N");
@@ -69,7 +65,7 @@ fn bingham_force_matches_hand_calculation() {
 
 #[test]
 fn bingham_inverse_undoes_the_exact_characteristic() {
-    let b = Bingham::from_config(&DamperConfig::default());
+    let b = Bingham::default();
     for i in [0.0, 0.5, 2.0] {
         for v in [-0.3, -0.01, 1e-4, 0.02, 0.5] {
             let f = b.force_exact(v, i, 0.112);
@@ -144,13 +140,15 @@ fn maxwell_tends_to_its_inner_damper_as_series_stiffness_grows() {
         current: 1.0,
         points_per_cycle: 400,
     };
-    let inner = Bingham::from_config(&DamperConfig::default());
+    let inner = Bingham::default();
     let mut errors = vec![];
     for cs in [1e4, 1e5, 1e6, 1e7] {
         let d = damper(DamperModel::Maxwell, |c| {
-            c.series_stiffness = cs;
-            c.ambient_temperature = 40.0;
-            c.heat_capacity = 1e7;
+            if let DamperKind::Maxwell(m) = &mut c.kind {
+                m.series_stiffness = cs;
+            }
+            c.thermal.ambient = 40.0;
+            c.thermal.heat_capacity = 1e7;
         });
         let p = stroke_test(&d, &test);
         let last = &p[p.len() - 401..];
@@ -172,7 +170,9 @@ fn maxwell_tends_to_its_inner_damper_as_series_stiffness_grows() {
 
 #[test]
 fn viscous_damper_thins_as_it_warms() {
-    let d = damper(DamperModel::Viscous, |c| c.damping = 300.0);
+    let d = damper(DamperModel::Viscous, |c| {
+        c.kind = DamperKind::Viscous(Viscous { damping: 300.0 })
+    });
     let mut ds = [0.0; 5];
     let mut s = d.initial_slots(0.0);
     s[0] = 40.0;

@@ -246,19 +246,17 @@ impl Controls {
                 .default_open(true)
                 .show(ui, |ui| {
                     for (k, d) in [&mut s.damper1, &mut s.damper2].into_iter().enumerate() {
+                        let mut model = d.model();
                         egui::ComboBox::from_label(format!("damper {} model", k + 1))
-                            .selected_text(model_name(d.model))
+                            .selected_text(model_name(model))
                             .show_ui(ui, |ui| {
-                                for m in [
-                                    DamperModel::Bingham,
-                                    DamperModel::BoucWen,
-                                    DamperModel::Maxwell,
-                                    DamperModel::Viscous,
-                                    DamperModel::None,
-                                ] {
-                                    ui.selectable_value(&mut d.model, m, model_name(m));
+                                for m in DamperModel::ALL {
+                                    ui.selectable_value(&mut model, m, model_name(m));
                                 }
                             });
+                        if model != d.model() {
+                            d.damper.kind = d.damper.kind.switched_to(model);
+                        }
                     }
                     damper_controls(ui, &mut s, self);
                 });

@@ -81,12 +81,12 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
             }
         }
         None => DamperConfig {
-            model: DamperModel::BoucWen,
+            damper: Damper::of(DamperModel::BoucWen),
             ..DamperConfig::default()
         },
     };
     if let Some(m) = &a.model {
-        cfg.model = parse_model(m)?;
+        cfg.damper.kind = cfg.damper.kind.switched_to(parse_model(m)?);
     }
     validate_damper("damper", &cfg)?;
     positive("--amplitude", a.amplitude, 1.0, "m")?;
@@ -98,7 +98,7 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
             "1 <= value <= 10000",
         ));
     }
-    let damper = Damper::from_config(&cfg);
+    let damper = cfg.damper.clone();
     let current = match (a.current, a.voltage, &damper.kind) {
         (_, Some(v), DamperKind::BoucWen(bw)) => {
             if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
@@ -192,10 +192,7 @@ fn loop_table(cfg: &DamperConfig, t: &StrokeTest, points: &[StrokePoint]) -> Str
     let work = last[last.len() - 1].work - last[0].work;
     let w = std::f64::consts::TAU * t.frequency;
     let c_eq = work / (std::f64::consts::PI * w * t.amplitude * t.amplitude);
-    let model = serde_json::to_value(cfg.model)
-        .ok()
-        .and_then(|v| v.as_str().map(String::from))
-        .unwrap_or_default();
+    let model = crate::sim::scenario::model_name(cfg.model());
     let rows = vec![
         ("model".to_string(), model, String::new()),
         ("current".into(), num(t.current), "A".into()),

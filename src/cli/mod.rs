@@ -5,6 +5,7 @@ mod files;
 mod fluid;
 mod frf;
 mod identify;
+mod keys;
 mod laws;
 mod modes;
 mod presets;
@@ -32,6 +33,8 @@ pub enum Command {
     Damper(damper::DamperArgs),
     /// List the presets.
     Presets,
+    /// Every scenario key with its unit, default, range and meaning (also as JSON or Markdown).
+    Keys(keys::KeysArgs),
     /// Natural frequencies, damping ratios and mode shapes of the linearised system.
     Modes(modes::ModesArgs),
     /// Transmissibility from z_A, theta or the road to an output (linear, or stepped sines).
@@ -52,6 +55,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Simulate(a)) => simulate::run(&a),
         Some(Command::Damper(a)) => damper::run(&a),
         Some(Command::Presets) => presets::run(),
+        Some(Command::Keys(a)) => keys::run(&a),
         Some(Command::Laws(a)) => laws::run_laws(&a),
         Some(Command::Fluid(a)) => fluid::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),

@@ -37,16 +37,8 @@ pub fn run(a: &ModesArgs) -> SimResult<()> {
         (&s.damper1, &s.damper2)
     };
     let c_eq = [
-        equivalent_damping(
-            &crate::sim::damper::Damper::from_config(d1),
-            a.velocity,
-            s.control.current1,
-        ),
-        equivalent_damping(
-            &crate::sim::damper::Damper::from_config(d2),
-            a.velocity,
-            s.control.current2,
-        ),
+        equivalent_damping(&d1.damper, a.velocity, s.control.current1),
+        equivalent_damping(&d2.damper, a.velocity, s.control.current2),
     ];
     if a.json {
         let v = serde_json::json!({

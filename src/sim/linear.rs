@@ -6,11 +6,12 @@
 //! characteristic at ambient temperature); then the right-hand side is differentiated by central
 //! differences around the equilibrium: `x'' = K x + C x' (+ inputs)`, `A = [[0, I], [K, C]]`.
 
-use crate::sim::damper::Damper;
+use crate::sim::damper::thermal::Thermal;
+use crate::sim::damper::{Damper, DamperKind, Viscous};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::model::Model;
 use crate::sim::rhs::{rhs, Probe};
-use crate::sim::scenario::{DamperConfig, DamperModel, ProfileKind, Scenario};
+use crate::sim::scenario::{DamperConfig, ProfileKind, Scenario};
 use crate::sim::state::MAX_STATES;
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -29,15 +30,20 @@ pub fn equivalent_damping(d: &Damper, v: f64, i: f64) -> f64 {
 }
 
 fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
+    let kind = if c > 0.0 {
+        DamperKind::Viscous(Viscous { damping: c })
+    } else {
+        DamperKind::None
+    };
     DamperConfig {
-        model: if c > 0.0 {
-            DamperModel::Viscous
-        } else {
-            DamperModel::None
+        mount: cfg.mount.clone(),
+        damper: Damper {
+            kind,
+            thermal: Thermal {
+                viscosity_coefficient: 0.0,
+                ..cfg.damper.thermal.clone()
+            },
         },
-        damping: c,
-        viscosity_temperature_coefficient: 0.0,
-        ..cfg.clone()
     }
 }
 
@@ -51,15 +57,15 @@ pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scen
     let currents = [s.control.current1, s.control.current2];
     l.damper1 = as_viscous(
         &s.damper1,
-        equivalent_damping(&Damper::from_config(&s.damper1), v, currents[0]),
+        equivalent_damping(&s.damper1.damper, v, currents[0]),
     );
     l.damper2 = as_viscous(
         &s.damper2,
-        equivalent_damping(&Damper::from_config(&s.damper2), v, currents[1]),
+        equivalent_damping(&s.damper2.damper, v, currents[1]),
     );
     l.quarter_car.damper = as_viscous(
         &s.quarter_car.damper,
-        equivalent_damping(&Damper::from_config(&s.quarter_car.damper), v, currents[0]),
+        equivalent_damping(&s.quarter_car.damper.damper, v, currents[0]),
     );
     l.terrain.profile = ProfileKind::Flat;
     l.chassis.motion = fixed_hull.then(|| FIXED.to_string());

@@ -109,12 +109,12 @@ impl Metrics {
             has_chassis: model.motion.is_none(),
             coil_resistance: [
                 if model.dampers[0].is_controllable() {
-                    model.dampers[0].coil_resistance
+                    model.dampers[0].coil_resistance()
                 } else {
                     0.0
                 },
                 if model.dampers[1].is_controllable() {
-                    model.dampers[1].coil_resistance
+                    model.dampers[1].coil_resistance()
                 } else {
                     0.0
                 },

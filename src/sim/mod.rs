@@ -32,6 +32,7 @@ pub mod motion;
 pub mod mount;
 pub mod outputs;
 pub mod quarter_car;
+pub mod registry;
 pub mod rhs;
 pub mod road;
 pub mod run;

@@ -59,24 +59,17 @@ impl Model {
     /// Builds the model of a validated scenario; `read` resolves the files it names.
     pub fn build(s: &Scenario, read: ReadFile) -> SimResult<Model> {
         let quarter = s.model == ModelKind::QuarterCar;
-        let none = crate::sim::scenario::DamperConfig {
-            model: crate::sim::scenario::DamperModel::None,
-            ..Default::default()
-        };
         let dampers = if quarter {
             [
-                Damper::from_config(&s.quarter_car.damper),
-                Damper::from_config(&none),
+                s.quarter_car.damper.damper.clone(),
+                Damper::of(crate::sim::damper::DamperModel::None),
             ]
         } else {
-            [
-                Damper::from_config(&s.damper1),
-                Damper::from_config(&s.damper2),
-            ]
+            [s.damper1.damper.clone(), s.damper2.damper.clone()]
         };
         let mounts = [
-            Mount::from_config(&s.damper1),
-            Mount::from_config(&s.damper2),
+            Mount::from_config(&s.damper1.mount),
+            Mount::from_config(&s.damper2.mount),
         ];
         // the drives also hold the dampers' forces at rest (Bouc-Wen accumulator, Maxwell preload)
         let static_torque = [
@@ -154,7 +147,7 @@ impl Model {
                     .max(1e-3);
             let (rate, w) = match &d.kind {
                 DamperKind::None | DamperKind::BoucWen(_) => (0.0, 0.0),
-                DamperKind::Viscous(c) => (c * hot * lever2 / inertia_k, 0.0),
+                DamperKind::Viscous(c) => (c.damping * hot * lever2 / inertia_k, 0.0),
                 DamperKind::Bingham(b) => {
                     let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
                     let tau = b.fluid.yield_stress(b.field(i_max));

@@ -7,7 +7,7 @@
 //! `dL/dq = d sin(phi_q)` with `phi_q` the current angle between lever and axis; a force `R`
 //! (> 0 resisting extension) gives the joint torque `-R dL/dq`.
 
-use crate::sim::scenario::DamperConfig;
+use crate::sim::scenario::MountConfig;
 
 /// Where a damper sits.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,8 +38,8 @@ pub struct MountState {
 }
 
 impl Mount {
-    /// From a damper table.
-    pub fn from_config(d: &DamperConfig) -> Mount {
+    /// From the mounting keys of a damper table.
+    pub fn from_config(d: &MountConfig) -> Mount {
         let phi = d.mount_angle_deg.to_radians();
         Mount {
             distance: d.mount_distance,

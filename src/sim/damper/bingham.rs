@@ -6,51 +6,68 @@
 //! `R = A_p dP sign(v) + F_seal sign(v)`. The sign is regularised as `tanh(v / v_s)`.
 
 use super::fluid::Fluid;
-use crate::sim::scenario::DamperConfig;
+use serde::{Deserialize, Serialize};
 
-/// Geometry, fluid and coil of one MR damper.
-#[derive(Clone, Debug, PartialEq)]
+/// Geometry, fluid and coil of one MR damper: the `[damperN]` keys of `model = "bingham"` (and
+/// of the inner damper of `"maxwell"`), read straight from the scenario table. Ranges are in the
+/// parameter registry (`mrarm keys`).
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
 pub struct Bingham {
-    /// Effective piston area `A_p = pi (r1^2 - r_rod^2)` [m^2].
-    pub area: f64,
-    /// Mean gap circumference `w = pi (r1 + r2)` [m].
-    pub width: f64,
-    /// Gap `h` [m].
+    /// Piston radius `r1` [m] (default 0.010).
+    pub piston_radius: f64,
+    /// Rod radius [m] (default 0.004, below `piston_radius`).
+    pub rod_radius: f64,
+    /// Annular gap `h = r2 - r1` [m] (default 0.001).
     pub gap: f64,
-    /// Active pole length `Lg` [m].
+    /// Active pole length `Lg` [m] (default 0.006).
     pub pole_length: f64,
-    /// Coil turns [-].
+    /// Coil turns `N_coil` [-] (default 150).
     pub turns: f64,
-    /// Field cap [A/m].
+    /// Upper limit of the gap field [A/m] (default 3e5).
     pub field_max: f64,
-    /// The fluid.
+    /// The MR fluid, by name in scenario files (default `"MRF-132DG"`).
+    #[serde(with = "super::fluid::by_name")]
     pub fluid: Fluid,
-    /// Seal friction [N].
-    pub seal_friction: f64,
-    /// Regularisation velocity `v_s` [m/s].
-    pub smooth_velocity: f64,
-    /// Field response time constant [s]; 0 means instantaneous.
+    /// Field response time constant (coil L/R and fluid) [s] (default 0.010); 0 is instantaneous.
     pub response_time: f64,
+    /// Seal friction force [N] (default 5).
+    pub seal_friction: f64,
+    /// Velocity `v_s` that regularises sign(v) as tanh(v / v_s) [m/s] (default 0.001).
+    pub smooth_velocity: f64,
+    /// Coil resistance [ohm] (default 5); sets the coil power `I^2 R`.
+    pub coil_resistance: f64,
+}
+
+impl Default for Bingham {
+    fn default() -> Self {
+        Bingham {
+            piston_radius: 0.010,
+            rod_radius: 0.004,
+            gap: 0.001,
+            pole_length: 0.006,
+            turns: 150.0,
+            field_max: 3.0e5,
+            fluid: Fluid::default(),
+            response_time: 0.010,
+            seal_friction: 5.0,
+            smooth_velocity: 0.001,
+            coil_resistance: 5.0,
+        }
+    }
 }
 
 impl Bingham {
-    /// Builds the damper from its scenario table (validated beforehand).
-    pub fn from_config(d: &DamperConfig) -> Bingham {
-        let r1 = d.piston_radius;
-        let r2 = r1 + d.gap;
-        Bingham {
-            area: std::f64::consts::PI * (r1 * r1 - d.rod_radius * d.rod_radius),
-            width: std::f64::consts::PI * (r1 + r2),
-            gap: d.gap,
-            pole_length: d.pole_length,
-            turns: d.turns,
-            field_max: d.field_max,
-            fluid: Fluid::by_name(&d.fluid)
-                .unwrap_or_else(|| Fluid::by_name("MRF-132DG").expect("default fluid")),
-            seal_friction: d.seal_friction,
-            smooth_velocity: d.smooth_velocity,
-            response_time: d.response_time,
-        }
+    /// Effective piston area `A_p = pi (r1^2 - r_rod^2)` [m^2].
+    pub fn area(&self) -> f64 {
+        let (r1, rr) = (self.piston_radius, self.rod_radius);
+        std::f64::consts::PI * (r1 * r1 - rr * rr)
+    }
+
+    /// Mean gap circumference `w = pi (r1 + r2)`, `r2 = r1 + h` [m].
+    pub fn width(&self) -> f64 {
+        let r1 = self.piston_radius;
+        std::f64::consts::PI * (r1 + (r1 + self.gap))
     }
 
     /// Gap field `H = N I / (2 h)`, capped at `field_max` [A/m], for coil current `i` [A].
@@ -60,13 +77,14 @@ impl Bingham {
 
     /// Off-state viscous coefficient `12 eta A_p^2 Lg / (w h^3)` [N s/m] at viscosity `eta` [Pa s].
     pub fn viscous_coefficient(&self, eta: f64) -> f64 {
-        12.0 * eta * self.area * self.area * self.pole_length / (self.width * self.gap.powi(3))
+        12.0 * eta * self.area() * self.area() * self.pole_length
+            / (self.width() * self.gap.powi(3))
     }
 
     /// Yang's coefficient `c` [-] for flow `q` [m^3/s], viscosity `eta` [Pa s], yield stress `tau` [Pa].
     pub fn yang_coefficient(&self, q: f64, eta: f64, tau: f64) -> f64 {
         let viscous = 12.0 * q.abs() * eta;
-        let plastic = 0.8 * self.width * self.gap * self.gap * tau;
+        let plastic = 0.8 * self.width() * self.gap * self.gap * tau;
         if viscous + plastic <= 0.0 {
             return 2.07;
         }
@@ -78,8 +96,8 @@ impl Bingham {
         if tau <= 0.0 {
             return 0.0;
         }
-        let q = self.area * v;
-        self.area * self.yang_coefficient(q, eta, tau) * tau * self.pole_length / self.gap
+        let q = self.area() * v;
+        self.area() * self.yang_coefficient(q, eta, tau) * tau * self.pole_length / self.gap
     }
 
     /// Damper force `R` [N] (> 0 resists extension) at rod speed `v` [m/s], coil current `i` [A]
@@ -109,13 +127,13 @@ impl Bingham {
     pub fn inverse(&self, f: f64, i: f64, eta: f64) -> f64 {
         let tau = self.fluid.yield_stress(self.field(i));
         let a = self.viscous_coefficient(eta);
-        let y = self.area * self.pole_length * tau / self.gap;
+        let y = self.area() * self.pole_length * tau / self.gap;
         let fp = f.abs() - self.seal_friction - 2.07 * y;
         if fp <= 0.0 {
             return 0.0;
         }
-        let k = 12.0 * self.area * eta;
-        let m = 0.8 * self.width * self.gap * self.gap * tau;
+        let k = 12.0 * self.area() * eta;
+        let m = 0.8 * self.width() * self.gap * self.gap * tau;
         let qa = a * k;
         let qb = a * m + y * k - fp * k;
         let qc = -fp * m;

@@ -5,10 +5,12 @@
 //! `z' = -gamma |x' - y'| z |z|^(n-1) - beta (x' - y') |z|^n + A (x' - y')`,
 //! `alpha = alpha_a + alpha_b u`, `c1 = c1a + c1b u`, `c0 = c0a + c0b u`, `u' = -eta (u - v_cmd)`.
 
-use crate::sim::scenario::DamperConfig;
+use serde::{Deserialize, Serialize};
 
-/// Parameters of the modified Bouc-Wen model, SI.
-#[derive(Clone, Debug, PartialEq)]
+/// Parameters of the modified Bouc-Wen model, SI: the `[damperN]` keys of `model = "bouc-wen"`,
+/// read straight from the scenario table. Defaults are Spencer's published prototype.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
 pub struct BoucWen {
     /// `c0a` [N s/m].
     pub c0a: f64,
@@ -38,10 +40,38 @@ pub struct BoucWen {
     pub n: f64,
     /// Voltage filter rate [1/s].
     pub eta: f64,
-    /// Force scale [-].
-    pub scale: f64,
-    /// Driver gain [V/A].
+    /// Scale of all forces, for dampers of other sizes [-] (default 1).
+    pub force_scale: f64,
+    /// Current driver: volts per ampere of commanded current [V/A] (default 1.125, so 2 A gives
+    /// 2.25 V).
     pub driver_gain: f64,
+    /// Coil resistance [ohm] (default 5); sets the coil power `I^2 R`.
+    pub coil_resistance: f64,
+}
+
+impl Default for BoucWen {
+    /// Spencer et al. (1997), Table 1, converted to SI.
+    fn default() -> Self {
+        BoucWen {
+            c0a: 2100.0,
+            c0b: 350.0,
+            k0: 4690.0,
+            c1a: 28300.0,
+            c1b: 295.0,
+            k1: 500.0,
+            x0: 0.143,
+            alpha_a: 14000.0,
+            alpha_b: 69500.0,
+            gamma: 3.63e6,
+            beta: 3.63e6,
+            a: 301.0,
+            n: 2.0,
+            eta: 190.0,
+            force_scale: 1.0,
+            driver_gain: 1.125,
+            coil_resistance: 5.0,
+        }
+    }
 }
 
 /// Rates of the Bouc-Wen internal states.
@@ -58,31 +88,9 @@ pub struct BoucWenRates {
 }
 
 impl BoucWen {
-    /// From a scenario damper table.
-    pub fn from_config(d: &DamperConfig) -> BoucWen {
-        BoucWen {
-            c0a: d.c0a,
-            c0b: d.c0b,
-            k0: d.k0,
-            c1a: d.c1a,
-            c1b: d.c1b,
-            k1: d.k1,
-            x0: d.x0,
-            alpha_a: d.alpha_a,
-            alpha_b: d.alpha_b,
-            gamma: d.gamma,
-            beta: d.beta,
-            a: d.a,
-            n: d.n,
-            eta: d.eta,
-            scale: d.force_scale,
-            driver_gain: d.driver_gain,
-        }
-    }
-
     /// Spencer's published prototype.
     pub fn spencer_1997() -> BoucWen {
-        BoucWen::from_config(&DamperConfig::default())
+        BoucWen::default()
     }
 
     /// Force and state rates at stroke `x` [m], rod speed `v` [m/s], filtered voltage `u` [V],
@@ -102,7 +110,7 @@ impl BoucWen {
             (az.powf(self.n - 1.0), az.powf(self.n))
         };
         let dz = -self.gamma * rel.abs() * z * zn1 - self.beta * rel * zn + self.a * rel;
-        let force = self.scale * (c1 * dy + self.k1 * (x - self.x0));
+        let force = self.force_scale * (c1 * dy + self.k1 * (x - self.x0));
         BoucWenRates {
             force,
             du: -self.eta * (u - v_cmd),
@@ -113,6 +121,6 @@ impl BoucWen {
 
     /// Force at rest at `x = 0` with settled internal states: `-k1 x0` scaled [N].
     pub fn rest_force(&self) -> f64 {
-        -self.scale * self.k1 * self.x0
+        -self.force_scale * self.k1 * self.x0
     }
 }

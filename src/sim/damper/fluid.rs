@@ -76,3 +76,33 @@ impl Fluid {
         self.tau_saturation() * (CARLSON_FIELD * h.abs()).tanh()
     }
 }
+
+impl Default for Fluid {
+    /// MRF-132DG, the model card's default fluid.
+    fn default() -> Self {
+        Fluid::by_name(FLUIDS[0].name).unwrap_or_else(|| FLUIDS[0].clone())
+    }
+}
+
+/// Serde adapter: a fluid is written and read by its name; an unknown name is an error listing
+/// the known ones.
+pub mod by_name {
+    use super::Fluid;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    /// Writes the fluid's name.
+    pub fn serialize<S: Serializer>(f: &Fluid, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(f.name)
+    }
+
+    /// Reads a fluid by name (case-insensitive).
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Fluid, D::Error> {
+        let name = String::deserialize(d)?;
+        Fluid::by_name(&name).ok_or_else(|| {
+            serde::de::Error::custom(format!(
+                "unknown fluid \"{name}\": expected one of {}",
+                Fluid::names().join(", ")
+            ))
+        })
+    }
+}

@@ -4,32 +4,36 @@
 //! Bingham characteristic (zero inside the yield band).
 
 use super::bingham::Bingham;
-use crate::sim::scenario::DamperConfig;
+use serde::{Deserialize, Serialize};
 
-/// The Maxwell-type model around an MR (Bingham) inner damper.
-#[derive(Clone, Debug, PartialEq)]
+/// The Maxwell-type model around an MR (Bingham) inner damper: the `[damperN]` keys of
+/// `model = "maxwell"` are the inner damper's (those of `"bingham"`) and the three below.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(default)]
 pub struct Maxwell {
     /// The inner damper.
+    #[serde(flatten)]
     pub inner: Bingham,
-    /// Series stiffness `c_s` [N/m].
+    /// Series spring `c_s` [N/m] (default 2e5).
     pub series_stiffness: f64,
-    /// Parallel stiffness `c_p` [N/m].
+    /// Parallel spring `c_p` [N/m] (default 0).
     pub parallel_stiffness: f64,
-    /// Preload `F0` [N].
+    /// Preload `F0` (gas spring) [N] (default 0).
     pub preload: f64,
 }
 
-impl Maxwell {
-    /// From a scenario damper table.
-    pub fn from_config(d: &DamperConfig) -> Maxwell {
+impl Default for Maxwell {
+    fn default() -> Self {
         Maxwell {
-            inner: Bingham::from_config(d),
-            series_stiffness: d.series_stiffness,
-            parallel_stiffness: d.parallel_stiffness,
-            preload: d.preload,
+            inner: Bingham::default(),
+            series_stiffness: 2.0e5,
+            parallel_stiffness: 0.0,
+            preload: 0.0,
         }
     }
+}
 
+impl Maxwell {
     /// Total force [N] and `F_s'` [N/s] at stroke `x` [m], rod speed `v` [m/s], series force
     /// `f_s` [N], coil current `i` [A], viscosity `eta` [Pa s].
     pub fn rates(&self, x: f64, v: f64, f_s: f64, i: f64, eta: f64) -> (f64, f64) {

@@ -10,10 +10,10 @@ pub mod fluid;
 pub mod maxwell;
 pub mod thermal;
 
-use crate::sim::scenario::{DamperConfig, DamperModel};
 use bingham::Bingham;
 use bouc_wen::BoucWen;
 use maxwell::Maxwell;
+use serde::{Deserialize, Serialize};
 use thermal::Thermal;
 
 /// Number of state slots of one damper: temperature [degC], absorbed energy [J], then up to three
@@ -25,13 +25,27 @@ pub const SLOT_TEMPERATURE: usize = 0;
 /// Slot of the absorbed energy [J].
 pub const SLOT_ENERGY: usize = 1;
 
-/// The force law of a damper.
+/// A plain hydraulic dashpot: the `[damperN]` key of `model = "viscous"`.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Viscous {
+    /// Damping coefficient at the reference temperature [N s/m] (default 300).
+    pub damping: f64,
+}
+
+impl Default for Viscous {
+    fn default() -> Self {
+        Viscous { damping: 300.0 }
+    }
+}
+
+/// The force law of a damper, with its parameters as the scenario table gives them.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DamperKind {
     /// No damper: zero force.
     None,
-    /// Hydraulic dashpot with coefficient [N s/m] at the reference temperature.
-    Viscous(f64),
+    /// Hydraulic dashpot.
+    Viscous(Viscous),
     /// MR damper, Bingham plastic in valve mode.
     Bingham(Bingham),
     /// MR damper, Spencer's modified Bouc-Wen.
@@ -40,15 +54,93 @@ pub enum DamperKind {
     Maxwell(Maxwell),
 }
 
-/// One damper: force law, heating and coil.
+/// The name of a damper model in scenario files (`[damperN] model`), without its parameters.
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum DamperModel {
+    /// MR damper in valve mode, Bingham plastic with the Yang coefficient (paper eq. 17-19).
+    #[default]
+    Bingham,
+    /// Spencer et al. (1997) modified Bouc-Wen model.
+    BoucWen,
+    /// The paper's Maxwell-type rheological model (Fig. 4, eq. 2-12) around a Bingham inner damper.
+    Maxwell,
+    /// Plain hydraulic damper with temperature-dependent viscosity.
+    Viscous,
+    /// No damper.
+    None,
+}
+
+impl DamperModel {
+    /// Every model, in the order the docs and the app list them.
+    pub const ALL: [DamperModel; 5] = [
+        DamperModel::Bingham,
+        DamperModel::BoucWen,
+        DamperModel::Maxwell,
+        DamperModel::Viscous,
+        DamperModel::None,
+    ];
+}
+
+impl DamperKind {
+    /// Which model this is.
+    pub fn model(&self) -> DamperModel {
+        match self {
+            DamperKind::None => DamperModel::None,
+            DamperKind::Viscous(_) => DamperModel::Viscous,
+            DamperKind::Bingham(_) => DamperModel::Bingham,
+            DamperKind::BoucWen(_) => DamperModel::BoucWen,
+            DamperKind::Maxwell(_) => DamperModel::Maxwell,
+        }
+    }
+
+    /// A model with its default parameters.
+    pub fn default_of(model: DamperModel) -> DamperKind {
+        match model {
+            DamperModel::None => DamperKind::None,
+            DamperModel::Viscous => DamperKind::Viscous(Viscous::default()),
+            DamperModel::Bingham => DamperKind::Bingham(Bingham::default()),
+            DamperModel::BoucWen => DamperKind::BoucWen(BoucWen::default()),
+            DamperModel::Maxwell => DamperKind::Maxwell(Maxwell::default()),
+        }
+    }
+
+    /// The valve-mode MR damper inside this model (`bingham`, and the inner damper of `maxwell`).
+    pub fn bingham(&self) -> Option<&Bingham> {
+        match self {
+            DamperKind::Bingham(b) => Some(b),
+            DamperKind::Maxwell(m) => Some(&m.inner),
+            _ => None,
+        }
+    }
+
+    /// Mutable access to [`DamperKind::bingham`].
+    pub fn bingham_mut(&mut self) -> Option<&mut Bingham> {
+        match self {
+            DamperKind::Bingham(b) => Some(b),
+            DamperKind::Maxwell(m) => Some(&mut m.inner),
+            _ => None,
+        }
+    }
+}
+
+/// One damper: force law and heating.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Damper {
     /// The force law.
     pub kind: DamperKind,
     /// Lumped heating and viscosity-temperature law.
     pub thermal: Thermal,
-    /// Coil resistance [ohm].
-    pub coil_resistance: f64,
+}
+
+impl Default for Damper {
+    /// The default MR damper (Bingham, MODEL.md section 13).
+    fn default() -> Self {
+        Damper {
+            kind: DamperKind::Bingham(Bingham::default()),
+            thermal: Thermal::default(),
+        }
+    }
 }
 
 /// What one evaluation of a damper gives besides the state rates.
@@ -61,25 +153,21 @@ pub struct DamperOutput {
 }
 
 impl Damper {
-    /// Builds a damper from a validated scenario table.
-    pub fn from_config(d: &DamperConfig) -> Damper {
-        let kind = match d.model {
-            DamperModel::None => DamperKind::None,
-            DamperModel::Viscous => DamperKind::Viscous(d.damping),
-            DamperModel::Bingham => DamperKind::Bingham(Bingham::from_config(d)),
-            DamperModel::BoucWen => DamperKind::BoucWen(BoucWen::from_config(d)),
-            DamperModel::Maxwell => DamperKind::Maxwell(Maxwell::from_config(d)),
-        };
+    /// A damper of `model` with default parameters and heating.
+    pub fn of(model: DamperModel) -> Damper {
         Damper {
-            kind,
-            thermal: Thermal {
-                heat_capacity: d.heat_capacity,
-                heat_transfer: d.heat_transfer,
-                ambient: d.ambient_temperature,
-                reference: d.reference_temperature,
-                viscosity_coefficient: d.viscosity_temperature_coefficient,
-            },
-            coil_resistance: d.coil_resistance,
+            kind: DamperKind::default_of(model),
+            thermal: Thermal::default(),
+        }
+    }
+
+    /// Coil resistance [ohm]; 0 for passive dampers.
+    pub fn coil_resistance(&self) -> f64 {
+        match &self.kind {
+            DamperKind::Bingham(b) => b.coil_resistance,
+            DamperKind::Maxwell(m) => m.inner.coil_resistance,
+            DamperKind::BoucWen(bw) => bw.coil_resistance,
+            DamperKind::None | DamperKind::Viscous(_) => 0.0,
         }
     }
 
@@ -121,7 +209,9 @@ impl Damper {
         ds[2..DAMPER_SLOTS].fill(0.0);
         match &self.kind {
             DamperKind::None => {}
-            DamperKind::Viscous(c) => out.force = c * self.thermal.viscosity_factor(temp) * v,
+            DamperKind::Viscous(c) => {
+                out.force = c.damping * self.thermal.viscosity_factor(temp) * v
+            }
             DamperKind::Bingham(b) => {
                 let (i, di) = lagged_current(b.response_time, s[2], i_cmd);
                 ds[2] = di;
@@ -160,7 +250,7 @@ impl Damper {
     /// Electrical power of the coil [W] at effective current `i` [A].
     pub fn coil_power(&self, i: f64) -> f64 {
         if self.is_controllable() {
-            i * i * self.coil_resistance
+            i * i * self.coil_resistance()
         } else {
             0.0
         }
@@ -185,13 +275,13 @@ impl Damper {
         let f = self.thermal.viscosity_factor(temp);
         match &self.kind {
             DamperKind::None => 0.0,
-            DamperKind::Viscous(c) => c * f * v,
+            DamperKind::Viscous(c) => c.damping * f * v,
             DamperKind::Bingham(b) => b.force(v, i, b.fluid.viscosity_40 * f),
             DamperKind::Maxwell(m) => m.inner.force_exact(v, i, m.inner.fluid.viscosity_40 * f),
             DamperKind::BoucWen(bw) => {
                 let u = bw.driver_gain * i;
                 let z_max = (bw.a / (bw.gamma + bw.beta)).powf(1.0 / bw.n);
-                bw.scale
+                bw.force_scale
                     * ((bw.c0a + bw.c0b * u) * v
                         + (bw.alpha_a + bw.alpha_b * u) * z_max * v.signum())
             }

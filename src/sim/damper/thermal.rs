@@ -1,18 +1,38 @@
 //! Lumped heating of a damper: `C_th T' = P - hA (T - T_amb)` (MODEL.md section 6, "Heating").
 
-/// Thermal parameters of one damper.
-#[derive(Clone, Debug, PartialEq)]
+use serde::{Deserialize, Serialize};
+
+/// Thermal parameters of one damper: the heating keys that every `[damperN]` table has.
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
 pub struct Thermal {
-    /// Heat capacity `C_th` [J/K].
+    /// Lumped heat capacity `C_th` [J/K] (default 150).
     pub heat_capacity: f64,
-    /// Heat transfer to ambient `hA` [W/K].
+    /// Heat transfer to ambient `hA` [W/K] (default 0.5).
     pub heat_transfer: f64,
-    /// Ambient (and initial) temperature [degC].
+    /// Ambient (and initial) temperature [degC] (default 20).
+    #[serde(rename = "ambient_temperature")]
     pub ambient: f64,
-    /// Temperature at which the viscosities are given [degC].
+    /// Temperature at which the viscosities (and a viscous damper's coefficient) are given
+    /// [degC] (default 40).
+    #[serde(rename = "reference_temperature")]
     pub reference: f64,
-    /// Exponential viscosity coefficient `k` in `eta(T) = eta_ref exp(-k (T - T_ref))` [1/K].
+    /// Exponential viscosity coefficient `k` in `eta(T) = eta_ref exp(-k (T - T_ref))` [1/K]
+    /// (default 0.025, hydraulic oil; MR fluids are nearer 0.02).
+    #[serde(rename = "viscosity_temperature_coefficient")]
     pub viscosity_coefficient: f64,
+}
+
+impl Default for Thermal {
+    fn default() -> Self {
+        Thermal {
+            heat_capacity: 150.0,
+            heat_transfer: 0.5,
+            ambient: 20.0,
+            reference: 40.0,
+            viscosity_coefficient: 0.025,
+        }
+    }
 }
 
 impl Thermal {

@@ -13,10 +13,13 @@ pub const N_MAX: f64 = 10.0;
 /// Number of cosine components.
 pub const COMPONENTS: usize = 600;
 
+/// The ISO 8608 road classes, best first.
+pub const CLASSES: [&str; 8] = ["A", "B", "C", "D", "E", "F", "G", "H"];
+
 /// Geometric-mean `G_d(n0)` [m^3] of ISO 8608 class `A`..`H` (16e-6 m^3 for A, x4 per class).
 pub fn class_roughness(class: &str) -> Option<f64> {
     let c = class.trim().to_ascii_uppercase();
-    let k = "ABCDEFGH".find(c.as_str()).filter(|_| c.len() == 1)?;
+    let k = CLASSES.iter().position(|&n| n == c)?;
     Some(16e-6 * 4f64.powi(k as i32))
 }
 

@@ -1,6 +1,7 @@
 //! Reading a scenario from TOML text, applying `KEY=VALUE` overrides, writing it back.
 
-use super::types::Scenario;
+use super::damper_table;
+use super::types::{DamperModel, Scenario};
 use super::validate::validate;
 use crate::sim::error::{SimError, SimResult};
 use serde::Deserialize;
@@ -90,6 +91,19 @@ fn apply_override(root: &mut toml::Table, given: &str) -> SimResult<()> {
         };
     }
     let last = parts[parts.len() - 1].to_string();
-    table.insert(last, parse_value(raw.trim()));
+    let value = parse_value(raw.trim());
+    let parent = parts[..parts.len() - 1].join(".");
+    if last == damper_table::MODEL_KEY
+        && crate::sim::registry::DAMPER_TABLES.contains(&parent.as_str())
+    {
+        // switching models drops the old model's own keys (the valve-mode MR keys carry over
+        // between bingham and maxwell)
+        if let Ok(model) = value.clone().try_into::<DamperModel>() {
+            let keep = damper_table::model_keys(model);
+            let common = damper_table::common_keys();
+            table.retain(|k, _| common.contains_key(k) || keep.contains_key(k));
+        }
+    }
+    table.insert(last, value);
     Ok(())
 }

@@ -1,7 +1,9 @@
 //! Scenario files (MODEL.md section 11): typed tables, loading with overrides, validation.
 
+pub(crate) mod damper_table;
 mod load;
 pub mod types;
 pub mod validate;
 
+pub use damper_table::{common_keys, model_keys, model_name};
 pub use types::*;

@@ -1,6 +1,8 @@
 //! The scenario file's tables (MODEL.md section 11). Every field documents its unit, default and
 //! valid range; [`super::validate`] enforces the ranges.
 
+pub use crate::sim::damper::DamperModel;
+use crate::sim::damper::{Damper, DamperKind, Viscous};
 use serde::{Deserialize, Serialize};
 
 /// Which system is simulated.
@@ -14,6 +16,11 @@ pub enum ModelKind {
     QuarterCar,
 }
 
+impl ModelKind {
+    /// Every variant, in the order the docs list them.
+    pub const ALL: [ModelKind; 2] = [ModelKind::Robot, ModelKind::QuarterCar];
+}
+
 /// How the arm and the hull interact.
 #[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -23,6 +30,11 @@ pub enum Coupling {
     OneWay,
     /// The arm's reaction at A acts back on the hull.
     TwoWay,
+}
+
+impl Coupling {
+    /// Every variant, in the order the docs list them.
+    pub const ALL: [Coupling; 2] = [Coupling::OneWay, Coupling::TwoWay];
 }
 
 /// A whole scenario: one TOML file.
@@ -114,6 +126,18 @@ pub enum ProfileKind {
     Iso8608,
     /// Profile `x,z` read from the CSV file `path`.
     File,
+}
+
+impl ProfileKind {
+    /// Every variant, in the order the docs list them.
+    pub const ALL: [ProfileKind; 6] = [
+        ProfileKind::Flat,
+        ProfileKind::Step,
+        ProfileKind::Steps,
+        ProfileKind::Sine,
+        ProfileKind::Iso8608,
+        ProfileKind::File,
+    ];
 }
 
 /// `[terrain]`: the road under the tracks. World x = 0 is the hull's centre of gravity at t = 0.
@@ -264,163 +288,25 @@ impl Default for Arm {
     }
 }
 
-/// Damper models (MODEL.md section 6).
-#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum DamperModel {
-    /// MR damper in valve mode, Bingham plastic with the Yang coefficient (paper eq. 17-19).
-    #[default]
-    Bingham,
-    /// Spencer et al. (1997) modified Bouc-Wen model.
-    BoucWen,
-    /// The paper's Maxwell-type rheological model (Fig. 4, eq. 2-12) around a Bingham inner damper.
-    Maxwell,
-    /// Plain hydraulic damper with temperature-dependent viscosity.
-    Viscous,
-    /// No damper.
-    None,
-}
-
-/// `[damper1]`, `[damper2]`: mounting, model and the model's parameters. Keys of models other than
-/// the selected one are allowed and ignored, so that `--set damper1.model=...` can switch models.
-#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
-#[serde(deny_unknown_fields, default)]
+/// `[damper1]`, `[damper2]`: mounting, model and the model's parameters, as one flat table.
+/// `model` selects the damper model; the table then holds the mounting keys, the heating keys
+/// and the selected model's own keys, read straight into the core's parameter struct
+/// ([`crate::sim::damper::bingham::Bingham`], [`crate::sim::damper::bouc_wen::BoucWen`],
+/// [`crate::sim::damper::maxwell::Maxwell`], [`crate::sim::damper::Viscous`]). A key of another
+/// model is an error; `--set damperN.model=...` switches models (see `super::damper_table`).
+#[derive(Clone, Debug, PartialEq)]
 pub struct DamperConfig {
-    /// Model (default `"bingham"`).
-    pub model: DamperModel,
-    /// Rod end: distance from the joint along the lever `d_i` [m] (default 0.25 / 0.15, range (0, 10]).
-    pub mount_distance: f64,
-    /// Angle between lever and damper axis at q = 0, `phi_i` [deg] (default 75 / 60, range (0, 180)).
-    pub mount_angle_deg: f64,
-    /// Damper length at q = 0, `L_i` [m] (default 0.30 / 0.20, range (0, 10]).
-    pub length: f64,
-
-    // --- bingham (also the inner damper of maxwell) ---
-    /// Piston radius `r1` [m] (default 0.010, range (0, 0.5]).
-    pub piston_radius: f64,
-    /// Rod radius [m] (default 0.004, range [0, piston_radius)).
-    pub rod_radius: f64,
-    /// Annular gap `h = r2 - r1` [m] (default 0.001, range (0, 0.01]).
-    pub gap: f64,
-    /// Active pole length `Lg` [m] (default 0.006, range (0, 1]).
-    pub pole_length: f64,
-    /// Coil turns `N_coil` (default 150, range [1, 1e5]).
-    pub turns: f64,
-    /// Upper limit of the gap field [A/m] (default 3e5, range (0, 1e7]).
-    pub field_max: f64,
-    /// MR fluid by name (default `"MRF-132DG"`; also `"MRF-122EG"`, `"MRF-140CG"`).
-    pub fluid: String,
-    /// Field response time constant (coil L/R and fluid) [s] (default 0.010, range [0, 0.040]).
-    pub response_time: f64,
-    /// Seal friction force [N] (default 5, range [0, 1e4]).
-    pub seal_friction: f64,
-    /// Velocity that regularises sign(v) as tanh(v / smooth_velocity) [m/s] (default 0.001, range (0, 0.1]).
-    pub smooth_velocity: f64,
-    /// Coil resistance [ohm] (default 5, range (0, 1e3]); sets the coil power `I^2 R`.
-    pub coil_resistance: f64,
-
-    // --- bouc-wen (Spencer et al. 1997, SI units; defaults are the published prototype) ---
-    /// `c0a` [N s/m] (default 2100).
-    pub c0a: f64,
-    /// `c0b` [N s/(m V)] (default 350).
-    pub c0b: f64,
-    /// `k0` [N/m] (default 4690).
-    pub k0: f64,
-    /// `c1a` [N s/m] (default 28300).
-    pub c1a: f64,
-    /// `c1b` [N s/(m V)] (default 295).
-    pub c1b: f64,
-    /// `k1` accumulator stiffness [N/m] (default 500).
-    pub k1: f64,
-    /// `x0` initial displacement of the accumulator spring [m] (default 0.143).
-    pub x0: f64,
-    /// `alpha_a` [N/m] (default 14000).
-    pub alpha_a: f64,
-    /// `alpha_b` [N/(m V)] (default 69500).
-    pub alpha_b: f64,
-    /// `gamma` [1/m^2] (default 3.63e6).
-    pub gamma: f64,
-    /// `beta` [1/m^2] (default 3.63e6).
-    pub beta: f64,
-    /// `A` [-] (default 301).
-    pub a: f64,
-    /// Exponent `n` [-] (default 2, range [1, 10]).
-    pub n: f64,
-    /// Voltage filter rate `eta` [1/s] (default 190, range (0, 1e5]).
-    pub eta: f64,
-    /// Scale of all Bouc-Wen forces, for dampers of other sizes [-] (default 1, range (0, 1e3]).
-    pub force_scale: f64,
-    /// Current driver: volts per ampere of commanded current [V/A] (default 1.125, so 2 A gives 2.25 V).
-    pub driver_gain: f64,
-
-    // --- maxwell (paper Fig. 4) ---
-    /// Series spring `c_s` [N/m] (default 2e5, range (0, 1e10]).
-    pub series_stiffness: f64,
-    /// Parallel spring `c_p` [N/m] (default 0, range [0, 1e8]).
-    pub parallel_stiffness: f64,
-    /// Preload `F0` (gas spring) [N] (default 0, range [-1e5, 1e5]).
-    pub preload: f64,
-
-    // --- viscous (hydraulic baseline) ---
-    /// Damping coefficient at `reference_temperature` [N s/m] (default 300, range [0, 1e7]).
-    pub damping: f64,
-    /// Temperature at which `damping` (and the MR fluid's viscosity) is given [degC] (default 40).
-    pub reference_temperature: f64,
-    /// Viscosity falls as `exp(-k (T - T_ref))`; `k` [1/K] (default 0.025 hydraulic oil; MR fluids use 0.02).
-    pub viscosity_temperature_coefficient: f64,
-
-    // --- heating (all models) ---
-    /// Lumped heat capacity of the damper [J/K] (default 150, range (0, 1e7]).
-    pub heat_capacity: f64,
-    /// Heat transfer to ambient `hA` [W/K] (default 0.5, range [0, 1e5]).
-    pub heat_transfer: f64,
-    /// Ambient and initial temperature [degC] (default 20, range [-60, 150]).
-    pub ambient_temperature: f64,
+    /// Where the damper sits.
+    pub mount: MountConfig,
+    /// The damper itself: force law with its parameters, and heating.
+    pub damper: Damper,
 }
 
 impl Default for DamperConfig {
     fn default() -> Self {
         DamperConfig {
-            model: DamperModel::Bingham,
-            mount_distance: 0.25,
-            mount_angle_deg: 75.0,
-            length: 0.30,
-            piston_radius: 0.010,
-            rod_radius: 0.004,
-            gap: 0.001,
-            pole_length: 0.006,
-            turns: 150.0,
-            field_max: 3.0e5,
-            fluid: "MRF-132DG".into(),
-            response_time: 0.010,
-            seal_friction: 5.0,
-            smooth_velocity: 0.001,
-            coil_resistance: 5.0,
-            c0a: 2100.0,
-            c0b: 350.0,
-            k0: 4690.0,
-            c1a: 28300.0,
-            c1b: 295.0,
-            k1: 500.0,
-            x0: 0.143,
-            alpha_a: 14000.0,
-            alpha_b: 69500.0,
-            gamma: 3.63e6,
-            beta: 3.63e6,
-            a: 301.0,
-            n: 2.0,
-            eta: 190.0,
-            force_scale: 1.0,
-            driver_gain: 1.125,
-            series_stiffness: 2.0e5,
-            parallel_stiffness: 0.0,
-            preload: 0.0,
-            damping: 300.0,
-            reference_temperature: 40.0,
-            viscosity_temperature_coefficient: 0.025,
-            heat_capacity: 150.0,
-            heat_transfer: 0.5,
-            ambient_temperature: 20.0,
+            mount: MountConfig::default(),
+            damper: Damper::default(),
         }
     }
 }
@@ -429,10 +315,39 @@ impl DamperConfig {
     /// The default of `[damper2]`: the same damper, mounted at the elbow (section 13).
     pub fn damper2_default() -> Self {
         DamperConfig {
-            mount_distance: 0.15,
-            mount_angle_deg: 60.0,
-            length: 0.20,
+            mount: MountConfig {
+                mount_distance: 0.15,
+                mount_angle_deg: 60.0,
+                length: 0.20,
+            },
             ..DamperConfig::default()
+        }
+    }
+
+    /// The selected model.
+    pub fn model(&self) -> DamperModel {
+        self.damper.kind.model()
+    }
+}
+
+/// The mounting keys of a `[damperN]` table (MODEL.md section 5).
+#[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct MountConfig {
+    /// Rod end: distance from the joint along the lever `d_i` [m] (default 0.25 / 0.15).
+    pub mount_distance: f64,
+    /// Angle between lever and damper axis at q = 0, `phi_i` [deg] (default 75 / 60).
+    pub mount_angle_deg: f64,
+    /// Damper length at q = 0, `L_i` [m] (default 0.30 / 0.20).
+    pub length: f64,
+}
+
+impl Default for MountConfig {
+    fn default() -> Self {
+        MountConfig {
+            mount_distance: 0.25,
+            mount_angle_deg: 75.0,
+            length: 0.30,
         }
     }
 }
@@ -457,6 +372,18 @@ pub enum Law {
     Pulse,
 }
 
+impl Law {
+    /// Every variant, in the order the docs list them.
+    pub const ALL: [Law; 6] = [
+        Law::Constant,
+        Law::Skyhook,
+        Law::Groundhook,
+        Law::Hybrid,
+        Law::Feedback,
+        Law::Pulse,
+    ];
+}
+
 /// On-off or continuous semi-active laws.
 #[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -466,6 +393,11 @@ pub enum Switching {
     OnOff,
     /// The current that brings the damper force closest to the law's force.
     Continuous,
+}
+
+impl Switching {
+    /// Every variant, in the order the docs list them.
+    pub const ALL: [Switching; 2] = [Switching::OnOff, Switching::Continuous];
 }
 
 /// `[control]`: the mechatronic controller and its sensors.
@@ -568,8 +500,10 @@ impl Default for QuarterCar {
             stiffness: 2.5e4,
             tyre_stiffness: 2.5e5,
             damper: DamperConfig {
-                model: DamperModel::Viscous,
-                damping: 600.0,
+                damper: Damper {
+                    kind: DamperKind::Viscous(Viscous { damping: 600.0 }),
+                    ..Damper::default()
+                },
                 ..DamperConfig::default()
             },
         }
