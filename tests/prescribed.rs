@@ -60,10 +60,11 @@ fn same_inputs_give_the_same_bytes() {
         &mut |_| {},
     )
     .unwrap();
+    let columns = mrarm::sim::plant::robot::columns(5);
     let bytes = |r: &mrarm::sim::RunResult| {
         r.samples
             .iter()
-            .flat_map(|s| s.values())
+            .flat_map(|s| s.values_of(&columns))
             .flat_map(|v| v.to_bits().to_le_bytes())
             .collect::<Vec<u8>>()
     };

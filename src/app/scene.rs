@@ -101,7 +101,7 @@ pub fn damper_color(f: f64, scale: f64) -> [f32; 4] {
 
 /// Where the camera should look at this sample [m]: above the hull, or the quarter car's body.
 pub fn focus(model: &Model, s: &Sample) -> [f64; 2] {
-    if model.quarter_car.is_some() {
+    if !model.plant.has_arm() {
         return [s.x_a, 0.35];
     }
     let ch = &model.chassis;
@@ -120,7 +120,7 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         opt.x_range,
         &mut sc,
     );
-    if model.quarter_car.is_some() {
+    if !model.plant.has_arm() {
         quarter_car(model, s, &mut sc);
         return sc;
     }

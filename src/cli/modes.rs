@@ -30,15 +30,10 @@ pub fn run(a: &ModesArgs) -> SimResult<()> {
     let model = linear_model(&s, a.velocity, a.fixed_hull, &|p| origin.read(p))?;
     let lin = linearize(&model);
     let ms = modes(&lin);
-    let quarter = s.model == crate::sim::scenario::ModelKind::QuarterCar;
-    let (d1, d2) = if quarter {
-        (&s.quarter_car.damper, &s.quarter_car.damper)
-    } else {
-        (&s.damper1, &s.damper2)
-    };
+    let [d1, d2] = crate::sim::plant::Plant::of(&s).dampers(&s);
     let c_eq = [
-        equivalent_damping(&d1.damper, a.velocity, s.control.current1),
-        equivalent_damping(&d2.damper, a.velocity, s.control.current2),
+        equivalent_damping(&d1, a.velocity, s.control.current1),
+        equivalent_damping(&d2, a.velocity, s.control.current2),
     ];
     if a.json {
         let v = serde_json::json!({
@@ -54,7 +49,7 @@ pub fn run(a: &ModesArgs) -> SimResult<()> {
         "{} modes of {} ({}); dampers as viscous {:.1} / {:.1} N s/m (equivalent at {} m/s rod speed, currents {} / {} A)",
         ms.len(),
         s.name,
-        if quarter {
+        if !model.plant.has_arm() {
             "two-mass oscillator; overdamped modes are not listed"
         } else if a.fixed_hull {
             "arm on a fixed hull"

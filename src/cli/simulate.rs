@@ -31,7 +31,7 @@ pub struct SimulateArgs {
 pub fn run(a: &SimulateArgs) -> SimResult<()> {
     let model = load_model(&a.scenario, &a.set)?;
     let columns = Sample::columns_of(&model);
-    let quarter_car = model.quarter_car.is_some();
+    let table = model.plant.columns(&model);
     let show_progress = std::io::stderr().is_terminal() && model.scenario.sim.duration >= 60.0;
     let result = sim_run::run(model, a.out.is_some(), &mut |f| {
         if show_progress {
@@ -44,10 +44,7 @@ pub fn run(a: &SimulateArgs) -> SimResult<()> {
     if let Some(path) = &a.out {
         write_file(
             path,
-            &csv_text(
-                &columns,
-                result.samples.iter().map(|x| x.values_of(quarter_car)),
-            ),
+            &csv_text(&columns, result.samples.iter().map(|x| x.values_of(&table))),
         )?;
     }
     if let Some(path) = &a.summary {

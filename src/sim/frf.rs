@@ -12,7 +12,7 @@ use crate::sim::model::{Model, ReadFile};
 use crate::sim::outputs::Sample;
 use crate::sim::rhs::{rhs, Probe};
 use crate::sim::run::Simulation;
-use crate::sim::scenario::{ModelKind, ProfileKind, Scenario};
+use crate::sim::scenario::{ProfileKind, Scenario};
 use crate::sim::state::MAX_STATES;
 use nalgebra::{Complex, DVector};
 
@@ -162,26 +162,9 @@ pub fn linear_frf(
                 b[n + 1] = col[1];
             }
             Input::Road => {
-                let speed = model.chassis.speed;
-                if let Some(q) = &model.quarter_car {
-                    b[n + 1] = Complex::new(q.k_t / q.m_u, 0.0);
-                } else {
-                    let ch = &model.chassis;
-                    let front = ch.stations.iter().cloned().fold(f64::MIN, f64::max);
-                    for i in 0..model.layout.wheels {
-                        let delay = if speed > 0.0 {
-                            (front - ch.stations[i]) / speed
-                        } else {
-                            0.0
-                        };
-                        let gain = Complex::new(ch.k_t, w * ch.c_t) / ch.wheel_mass;
-                        let j = lin
-                            .names
-                            .iter()
-                            .position(|x| *x == format!("z_w{}", i + 1))
-                            .unwrap_or(0);
-                        b[n + j] = gain * Complex::from_polar(1.0, -w * delay);
-                    }
+                for (dof, gain) in model.plant.road_input(&model, w) {
+                    let j = lin.names.iter().position(|x| *x == dof).unwrap_or(0);
+                    b[n + j] = gain;
                 }
             }
         }
@@ -270,11 +253,7 @@ pub fn nonlinear_frf(
                 sc.terrain.amplitude = amplitude;
                 sc.terrain.wavelength = v / f;
                 sc.terrain.start = -100.0;
-                let front = if sc.model == ModelKind::QuarterCar {
-                    0.0
-                } else {
-                    sc.chassis.wheel_x.iter().cloned().fold(f64::MIN, f64::max)
-                };
+                let front = crate::sim::plant::front_contact_x(&sc);
                 // the road under the front wheel: amplitude sin(w t + 2 pi (front - start) / wavelength)
                 phase0 = std::f64::consts::TAU * (front - sc.terrain.start) / sc.terrain.wavelength;
             }

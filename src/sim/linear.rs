@@ -109,29 +109,10 @@ pub struct Linear {
 /// Linearises a model at its initial (equilibrium) state.
 pub fn linearize(model: &Model) -> Linear {
     let lay = model.layout;
-    let mut names = vec![];
-    let mut pos = vec![];
-    let mut vel = vec![];
-    if model.quarter_car.is_some() {
-        names = vec!["z_s".into(), "z_u".into()];
-        pos = vec![lay.arm, lay.arm + 1];
-        vel = vec![lay.arm + 2, lay.arm + 3];
-    } else {
-        if lay.wheels > 0 {
-            names.push("z".into());
-            names.push("theta".into());
-            pos.extend([lay.hull, lay.hull + 1]);
-            vel.extend([lay.hull_rate, lay.hull_rate + 1]);
-            for i in 0..lay.wheels {
-                names.push(format!("z_w{}", i + 1));
-                pos.push(lay.wheel + i);
-                vel.push(lay.wheel_rate + i);
-            }
-        }
-        names.extend(["q1".to_string(), "q2".to_string()]);
-        pos.extend([lay.arm, lay.arm + 1]);
-        vel.extend([lay.arm + 2, lay.arm + 3]);
-    }
+    let dofs = model.plant.dofs(&lay);
+    let names: Vec<String> = dofs.iter().map(|d| d.0.clone()).collect();
+    let pos: Vec<usize> = dofs.iter().map(|d| d.1).collect();
+    let vel: Vec<usize> = dofs.iter().map(|d| d.2).collect();
     let n = pos.len();
     let x0 = model.initial_state();
     let acc = |y: &[f64; MAX_STATES]| {

@@ -105,7 +105,7 @@ impl Metrics {
             f_ref: loads.iter().sum(),
             f_ref_i,
             stations: loads.len(),
-            quarter: model.quarter_car.is_some(),
+            quarter: model.plant.reports_body_acceleration(),
             has_chassis: model.motion.is_none(),
             coil_resistance: [
                 if model.dampers[0].is_controllable() {

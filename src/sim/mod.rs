@@ -31,6 +31,7 @@ pub mod model;
 pub mod motion;
 pub mod mount;
 pub mod outputs;
+pub mod plant;
 pub mod quarter_car;
 pub mod registry;
 pub mod rhs;

@@ -8,9 +8,9 @@ use crate::sim::damper::{Damper, DamperKind};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::motion::Motion;
 use crate::sim::mount::Mount;
-use crate::sim::quarter_car::QuarterCarModel;
+use crate::sim::plant::Plant;
 use crate::sim::road::Road;
-use crate::sim::scenario::{Coupling, ModelKind, Scenario};
+use crate::sim::scenario::{Coupling, Scenario};
 use crate::sim::state::{Layout, State, MAX_STATES};
 
 /// Default largest time step [s].
@@ -33,8 +33,8 @@ pub struct Model {
     pub chassis: ChassisModel,
     /// Measured base motion that replaces the chassis model, when the scenario names one.
     pub motion: Option<Motion>,
-    /// The two-mass oscillator, when `model = "quarter-car"` (then chassis and arm are unused).
-    pub quarter_car: Option<QuarterCarModel>,
+    /// What is simulated: the robot (chassis or motion, arm, mounts) or the two-mass oscillator.
+    pub plant: Plant,
     /// The arm.
     pub arm: ArmModel,
     /// Damper mountings at A and at B.
@@ -58,15 +58,8 @@ pub struct Model {
 impl Model {
     /// Builds the model of a validated scenario; `read` resolves the files it names.
     pub fn build(s: &Scenario, read: ReadFile) -> SimResult<Model> {
-        let quarter = s.model == ModelKind::QuarterCar;
-        let dampers = if quarter {
-            [
-                s.quarter_car.damper.damper.clone(),
-                Damper::of(crate::sim::damper::DamperModel::None),
-            ]
-        } else {
-            [s.damper1.damper.clone(), s.damper2.damper.clone()]
-        };
+        let plant = Plant::of(s);
+        let dampers = plant.dampers(s);
         let mounts = [
             Mount::from_config(&s.damper1.mount),
             Mount::from_config(&s.damper2.mount),
@@ -83,21 +76,17 @@ impl Model {
             Some(path) => Some(Motion::parse(&read(path)?, path, s.sim.duration)?),
             None => None,
         };
-        let wheels = if motion.is_none() && !quarter {
-            c.wheel_x.len()
-        } else {
-            0
-        };
+        let layout = plant.layout(c.wheel_x.len(), motion.is_some());
         let lo = c.wheel_x.iter().cloned().fold(f64::MAX, f64::min) - 1.0;
         let hi =
             c.wheel_x.iter().cloned().fold(f64::MIN, f64::max) + c.speed * s.sim.duration + 1.0;
         let road = Road::build(&s.terrain, c.wheel_radius, lo, hi, read)?;
         let mut model = Model {
             scenario: s.clone(),
-            layout: Layout::new(wheels),
+            layout,
             chassis,
             motion,
-            quarter_car: quarter.then(|| QuarterCarModel::from_config(&s.quarter_car)),
+            plant,
             arm,
             mounts,
             dampers,
@@ -121,24 +110,10 @@ impl Model {
     /// The fastest oscillation [rad/s] and the fastest decay rate [1/s] of the model's linear
     /// parts (wheels; each damper in its stiffest regime), estimated at the nominal pose.
     pub fn fastest_rates(&self) -> (f64, f64) {
-        let (mut omega, mut lambda): (f64, f64) = (0.0, 0.0);
-        if let Some(q) = &self.quarter_car {
-            omega = omega.max(((q.k + q.k_t) / q.m_u).sqrt());
-        } else if self.motion.is_none() {
-            let ch = &self.chassis;
-            omega = omega.max(((ch.k_s + ch.k_t) / ch.wheel_mass).sqrt());
-            lambda = lambda.max((ch.c_s + ch.c_t) / ch.wheel_mass);
-        }
-        let m = self.arm.mass_matrix(0.0);
-        // effective inertia of each joint with the other joint free
-        let inertia = [m[0] - m[1] * m[1] / m[2], m[2] - m[1] * m[1] / m[0]];
+        let (mut omega, mut lambda) = self.plant.fastest_rates(self);
         for k in 0..2 {
             let i_max = self.controller.max_current(k);
-            let (lever2, inertia_k) = match &self.quarter_car {
-                // a straight damper between the two masses: lever 1, the reduced mass
-                Some(q) => (1.0, q.m_s * q.m_u / (q.m_s + q.m_u)),
-                None => (self.mounts[k].at(0.0).lever.powi(2), inertia[k]),
-            };
+            let (lever2, inertia_k) = self.plant.damper_inertia(self, k);
             let d = &self.dampers[k];
             // viscosity may fall by up to this factor as the damper warms
             let hot = 1.0
@@ -154,7 +129,7 @@ impl Model {
                     let plastic = b.yield_force(0.0, eta, tau) + b.seal_friction;
                     (
                         (plastic / b.smooth_velocity + b.viscous_coefficient(eta)) * lever2
-                            / inertia[k],
+                            / inertia_k,
                         0.0,
                     )
                 }
@@ -234,12 +209,9 @@ impl Model {
         }
     }
 
-    /// Static contact load of each station [N] (the tyre's for the quarter car).
+    /// Static contact load of each station [N] (the tyre's for the two-mass oscillator).
     pub fn static_loads(&self) -> Vec<f64> {
-        match &self.quarter_car {
-            Some(q) => vec![q.static_load],
-            None => self.chassis.contact_static.clone(),
-        }
+        self.plant.static_loads(self)
     }
 
     /// Static world height of hinge A [m].

@@ -10,11 +10,7 @@
 //! (m_s (k+k_t) + m_u k) s^2 + c k_t s + k k_t)`.
 
 use crate::sim::arm::G;
-use crate::sim::damper::DAMPER_SLOTS;
-use crate::sim::model::Model;
-use crate::sim::rhs::Probe;
 use crate::sim::scenario::QuarterCar;
-use crate::sim::state::MAX_STATES;
 
 /// Constant parameters of the two-mass oscillator.
 #[derive(Clone, Debug, PartialEq)]
@@ -70,53 +66,4 @@ pub fn wrap_deg(a: f64) -> f64 {
         a += 360.0;
     }
     a
-}
-
-/// Right-hand side of the two-mass oscillator.
-pub fn rhs(
-    model: &Model,
-    qc: &QuarterCarModel,
-    t: f64,
-    y: &[f64; MAX_STATES],
-    cmd: [f64; 2],
-    dy: &mut [f64; MAX_STATES],
-    p: &mut Probe,
-) {
-    let lay = &model.layout;
-    let o = lay.arm;
-    let (zs, zu, dzs, dzu) = (y[o], y[o + 1], y[o + 2], y[o + 3]);
-    let speed = model.chassis.speed;
-    let x = speed * t;
-    let (zr, slope) = model.road.envelope(x, model.chassis.wheel_radius);
-    let tyre = (qc.static_load + qc.k_t * (zr - zu)).max(0.0);
-    let d = lay.damper[0];
-    let (s, ds) = (&y[d..d + DAMPER_SLOTS], &mut dy[d..d + DAMPER_SLOTS]);
-    let damper = &model.dampers[0];
-    let out = damper.eval(zs - zu, dzs - dzu, cmd[0], s, ds);
-    let r = out.force - damper.rest_force();
-    let spring = qc.k * (zs - zu);
-    let ddzs = (-spring - r) / qc.m_s;
-    let ddzu = (spring + r + tyre - qc.static_load) / qc.m_u;
-    dy[o] = dzs;
-    dy[o + 1] = dzu;
-    dy[o + 2] = ddzs;
-    dy[o + 3] = ddzu;
-    let d2 = lay.damper[1];
-    dy[d2..d2 + DAMPER_SLOTS].fill(0.0);
-    p.q = [zs, zu];
-    p.dq = [dzs, dzu];
-    p.ddq = [ddzs, ddzu];
-    p.contact[0] = tyre;
-    p.damper[0] = out;
-    p.damper[1] = Default::default();
-    p.damper_rate = [dzs - dzu, 0.0];
-    p.x_hull = x;
-    p.z_hull = zs;
-    p.base = crate::sim::motion::BaseMotion {
-        x,
-        z: zr,
-        vz: slope * speed,
-        vx: speed,
-        ..Default::default()
-    };
 }

@@ -88,7 +88,9 @@ impl Simulation {
                         ..Sensors::default()
                     }
                 };
-                let command = ctrl.command(model, &measured);
+                let command = ctrl.command(&model.dampers, &measured, || {
+                    model.plant.damper_views(model, &measured)
+                });
                 if command != self.state.command {
                     self.state.command = command;
                     first_stage(model, &self.state, &mut self.scratch);

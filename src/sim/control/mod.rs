@@ -5,8 +5,8 @@
 
 pub mod laws;
 
-use crate::sim::model::Model;
-use crate::sim::scenario::{Control, Law, ModelKind, Switching};
+use crate::sim::damper::Damper;
+use crate::sim::scenario::{Control, Law, Switching};
 use laws::{desired_force, is_dissipative, DamperView, Gains};
 use rand_core::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -123,8 +123,15 @@ impl Controller {
         *mem.delayed.front().unwrap_or(&m)
     }
 
-    /// Currents to command [A], each within `[0, i_max]`, from the measured sensors.
-    pub fn command(&self, model: &Model, m: &Sensors) -> [f64; 2] {
+    /// Currents to command [A], each within `[0, i_max]`, from the measured sensors, for the
+    /// plant's `dampers`; `views` tells what the sensors show of each damper (asked only by the
+    /// laws that read them).
+    pub fn command(
+        &self,
+        dampers: &[Damper; 2],
+        m: &Sensors,
+        views: impl FnOnce() -> [DamperView; 2],
+    ) -> [f64; 2] {
         let c = &self.config;
         match c.law {
             Law::Constant | Law::Pulse => {
@@ -141,7 +148,7 @@ impl Controller {
                     groundhook: c.groundhook_gain,
                     alpha: c.hybrid_alpha,
                 };
-                let views = damper_views(model, m, c.feedback_kp, c.feedback_kd);
+                let views = views();
                 let mut out = [0.0; 2];
                 for k in 0..2 {
                     let v = &views[k];
@@ -149,7 +156,7 @@ impl Controller {
                     if !is_dissipative(force, v.rate) {
                         continue;
                     }
-                    let damper = &model.dampers[k];
+                    let damper = &dampers[k];
                     out[k] = if gains.switching == Switching::OnOff && law != Law::Feedback {
                         if damper.is_controllable() {
                             c.i_max
@@ -164,51 +171,6 @@ impl Controller {
             }
         }
     }
-}
-
-/// What the controller knows about each damper, from the measured sensors.
-pub fn damper_views(model: &Model, m: &Sensors, kp: f64, kd: f64) -> [DamperView; 2] {
-    if model.scenario.model == ModelKind::QuarterCar {
-        let rate = m.dq[0] - m.dq[1];
-        let view = DamperView {
-            rate,
-            lever: 1.0,
-            upper: m.dq[0],
-            lower: m.dq[1],
-            feedback: -(kp * m.q[0] + kd * m.dq[0]),
-        };
-        return [view, DamperView::default()];
-    }
-    let arm = &model.arm;
-    // end-effector deviation and its Jacobian in the hull frame, from the measured joints
-    let pose = arm.pose([0.0, 0.0], 0.0, m.q);
-    let nominal = arm.pose([0.0, 0.0], 0.0, [0.0, 0.0]);
-    let dc = [pose.c[0] - nominal.c[0], pose.c[1] - nominal.c[1]];
-    let j1 = [-pose.c[1], pose.c[0]];
-    let j2 = [-(pose.c[1] - pose.b[1]), pose.c[0] - pose.b[0]];
-    let dc_rate = [
-        j1[0] * m.dq[0] + j2[0] * m.dq[1],
-        j1[1] * m.dq[0] + j2[1] * m.dq[1],
-    ];
-    let f = [kp * dc[0] + kd * dc_rate[0], kp * dc[1] + kd * dc_rate[1]];
-    let tau = [
-        -(j1[0] * f[0] + j1[1] * f[1]),
-        -(j2[0] * f[0] + j2[1] * f[1]),
-    ];
-    let upper = [m.pitch_rate + m.dq[0], m.pitch_rate + m.dq[0] + m.dq[1]];
-    let lower = [m.pitch_rate, m.pitch_rate + m.dq[0]];
-    let mut views = [DamperView::default(); 2];
-    for k in 0..2 {
-        let lever = model.mounts[k].at(m.q[k]).lever;
-        views[k] = DamperView {
-            rate: lever * m.dq[k],
-            lever,
-            upper: upper[k],
-            lower: lower[k],
-            feedback: tau[k],
-        };
-    }
-    views
 }
 
 /// A standard normal number (Box-Muller).

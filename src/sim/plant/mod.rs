@@ -1,0 +1,170 @@
+//! The plants: what is simulated, as one enum with a variant per model (STYLE.md point 11). Each
+//! plant owns its state layout, right-hand side, output sample and columns, what its controller
+//! senses of each damper, its fastest linear rates and its static contact loads; the pipelines
+//! (integrator, run, outputs) and the analyses ask the plant and never branch on the model.
+
+mod probe;
+pub mod quarter_car;
+pub mod robot;
+
+pub use probe::Probe;
+
+use crate::sim::control::laws::DamperView;
+use crate::sim::control::Sensors;
+use crate::sim::damper::{Damper, DamperModel};
+use crate::sim::model::Model;
+use crate::sim::outputs::{Column, Sample};
+use crate::sim::quarter_car::QuarterCarModel;
+use crate::sim::scenario::{ModelKind, Scenario};
+use crate::sim::state::{Layout, State, MAX_STATES};
+use nalgebra::Complex;
+
+/// What is simulated.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Plant {
+    /// The tracked robot with its two-link arm (MODEL.md sections 3-5); its parts are the
+    /// model's chassis, motion, arm and mounts.
+    Robot,
+    /// The two-mass oscillator of paper Fig. 3 (MODEL.md section 8) with damper 1 as its
+    /// suspension damper.
+    QuarterCar(QuarterCarModel),
+}
+
+/// World x of the front contact at t = 0 [m]: the front road-wheel station of the robot, the
+/// wheel of the two-mass oscillator (at x = 0).
+pub fn front_contact_x(s: &Scenario) -> f64 {
+    match s.model {
+        ModelKind::Robot => s.chassis.wheel_x.iter().cloned().fold(f64::MIN, f64::max),
+        ModelKind::QuarterCar => 0.0,
+    }
+}
+
+impl Plant {
+    /// The plant a scenario asks for.
+    pub fn of(s: &Scenario) -> Plant {
+        match s.model {
+            ModelKind::Robot => Plant::Robot,
+            ModelKind::QuarterCar => {
+                Plant::QuarterCar(QuarterCarModel::from_config(&s.quarter_car))
+            }
+        }
+    }
+
+    /// The two dampers: the arm's at A and B, or the oscillator's suspension damper and none.
+    pub fn dampers(&self, s: &Scenario) -> [Damper; 2] {
+        match self {
+            Plant::Robot => [s.damper1.damper.clone(), s.damper2.damper.clone()],
+            Plant::QuarterCar(_) => [
+                s.quarter_car.damper.damper.clone(),
+                Damper::of(DamperModel::None),
+            ],
+        }
+    }
+
+    /// The state layout: the robot integrates its road-wheel stations unless the base motion is
+    /// prescribed; the two-mass oscillator has `z_s, z_u` and their rates, then its damper.
+    pub fn layout(&self, stations: usize, prescribed: bool) -> Layout {
+        match self {
+            Plant::Robot if !prescribed => Layout::new(stations),
+            _ => Layout::new(0),
+        }
+    }
+
+    /// State rates `dy` and the probe at time `t` (see [`crate::sim::rhs::rhs`]).
+    pub fn rhs(
+        &self,
+        model: &Model,
+        t: f64,
+        y: &[f64; MAX_STATES],
+        cmd: [f64; 2],
+        dy: &mut [f64; MAX_STATES],
+        p: &mut Probe,
+    ) {
+        match self {
+            Plant::Robot => robot::rhs(model, t, y, cmd, dy, p),
+            Plant::QuarterCar(qc) => quarter_car::rhs(model, qc, t, y, cmd, dy, p),
+        }
+    }
+
+    /// Fastest oscillation [rad/s] and decay [1/s] of the plant's own linear parts (the wheels).
+    pub fn fastest_rates(&self, model: &Model) -> (f64, f64) {
+        match self {
+            Plant::Robot => robot::fastest_rates(model),
+            Plant::QuarterCar(qc) => quarter_car::fastest_rates(qc),
+        }
+    }
+
+    /// What damper `k` acts on: its squared lever [m^2/rad^2 or 1] and the inertia it moves
+    /// [kg m^2 or kg], for the automatic step.
+    pub fn damper_inertia(&self, model: &Model, k: usize) -> (f64, f64) {
+        match self {
+            Plant::Robot => robot::damper_inertia(model, k),
+            Plant::QuarterCar(qc) => quarter_car::damper_inertia(qc),
+        }
+    }
+
+    /// Static contact load of each station [N] (the tyre's for the two-mass oscillator).
+    pub fn static_loads(&self, model: &Model) -> Vec<f64> {
+        match self {
+            Plant::Robot => model.chassis.contact_static.clone(),
+            Plant::QuarterCar(qc) => vec![qc.static_load],
+        }
+    }
+
+    /// What the controller knows of each damper from the measured sensors.
+    pub fn damper_views(&self, model: &Model, m: &Sensors) -> [DamperView; 2] {
+        let c = &model.controller.config;
+        match self {
+            Plant::Robot => robot::damper_views(model, m, c.feedback_kp, c.feedback_kd),
+            Plant::QuarterCar(_) => quarter_car::damper_views(m, c.feedback_kp, c.feedback_kd),
+        }
+    }
+
+    /// The output sample of `state` from an evaluation already made at it.
+    pub fn sample(&self, model: &Model, state: &State, p: &Probe) -> Sample {
+        match self {
+            Plant::Robot => robot::sample(model, state, p),
+            Plant::QuarterCar(_) => quarter_car::sample(model, state, p),
+        }
+    }
+
+    /// The output columns: MODEL.md section 12 for the robot, the oscillator's own otherwise.
+    pub fn columns(&self, model: &Model) -> Vec<Column> {
+        match self {
+            Plant::Robot => robot::columns(model.chassis.stations.len()),
+            Plant::QuarterCar(_) => quarter_car::columns(),
+        }
+    }
+
+    /// The mechanical degrees of freedom: name, slot of the position and slot of the rate.
+    pub fn dofs(&self, lay: &Layout) -> Vec<(String, usize, usize)> {
+        match self {
+            Plant::Robot => robot::dofs(lay),
+            Plant::QuarterCar(_) => ["z_s", "z_u"]
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (n.to_string(), lay.arm + i, lay.arm + 2 + i))
+                .collect(),
+        }
+    }
+
+    /// How a road height `z_r = e^(j w t)` under the front contact enters the linearised
+    /// equations: for each degree of freedom it acts on (by name, see [`Plant::dofs`]), the
+    /// acceleration it causes [1/s^2], with the delay of the contacts behind the front one.
+    pub fn road_input(&self, model: &Model, w: f64) -> Vec<(String, Complex<f64>)> {
+        match self {
+            Plant::Robot => robot::road_input(model, w),
+            Plant::QuarterCar(q) => vec![("z_u".into(), Complex::new(q.k_t / q.m_u, 0.0))],
+        }
+    }
+
+    /// Whether the summary reports the body's acceleration (`rms_body_acc`).
+    pub fn reports_body_acceleration(&self) -> bool {
+        matches!(self, Plant::QuarterCar(_))
+    }
+
+    /// Whether the plant has the arm (and so dB, dC and their metrics).
+    pub fn has_arm(&self) -> bool {
+        matches!(self, Plant::Robot)
+    }
+}

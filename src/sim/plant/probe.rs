@@ -1,0 +1,32 @@
+//! What one evaluation of the right-hand side leaves for the outputs and the controller
+//! (scratch, recomputed from the state on demand).
+
+use crate::sim::damper::DamperOutput;
+use crate::sim::motion::BaseMotion;
+use crate::sim::mount::MountState;
+use crate::sim::state::MAX_WHEELS;
+
+/// Intermediate quantities of one evaluation (scratch; recomputed from the state on demand).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Probe {
+    /// Base motion of hinge A and pitch (z_A as displacement from its static height).
+    pub base: BaseMotion,
+    /// World x of the hull's CG [m].
+    pub x_hull: f64,
+    /// Hull heave [m].
+    pub z_hull: f64,
+    /// Total contact force per station `F_zi` [N] (static loads with prescribed motion).
+    pub contact: [f64; MAX_WHEELS],
+    /// Joint deviations [rad].
+    pub q: [f64; 2],
+    /// Joint rates [rad/s].
+    pub dq: [f64; 2],
+    /// Joint accelerations [rad/s^2].
+    pub ddq: [f64; 2],
+    /// Damper geometry.
+    pub mount: [MountState; 2],
+    /// Damper extension rates [m/s].
+    pub damper_rate: [f64; 2],
+    /// Damper forces and currents.
+    pub damper: [DamperOutput; 2],
+}

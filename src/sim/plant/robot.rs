@@ -1,0 +1,342 @@
+//! The tracked robot with its arm (MODEL.md sections 3-5): the right-hand side in the fixed order
+//! road -> chassis -> hinge A kinematics -> arm -> damper geometry -> damper forces ->
+//! accelerations (STYLE.md point 3), and what the robot shows its controller and its outputs.
+
+use super::Probe;
+use crate::sim::control::laws::DamperView;
+use crate::sim::control::Sensors;
+use crate::sim::coupled::coupled_accelerations;
+use crate::sim::damper::{DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
+use crate::sim::model::Model;
+use crate::sim::motion::BaseMotion;
+use crate::sim::outputs::{Column, Sample};
+use crate::sim::scenario::Coupling;
+use crate::sim::state::{Layout, State, MAX_STATES};
+use nalgebra::Complex;
+
+/// Right-hand side of the robot.
+pub fn rhs(
+    model: &Model,
+    t: f64,
+    y: &[f64; MAX_STATES],
+    cmd: [f64; 2],
+    dy: &mut [f64; MAX_STATES],
+    p: &mut Probe,
+) {
+    let lay = &model.layout;
+    let ch = &model.chassis;
+    let [ax, az] = ch.hinge;
+
+    // --- road and chassis ---
+    let mut sum_f = 0.0;
+    let mut sum_m = 0.0;
+    let (mut z, mut dz, mut theta, mut dtheta) = (0.0, 0.0, 0.0, 0.0);
+    let mut sc = (0.0, 1.0);
+    if model.motion.is_none() {
+        z = y[lay.hull];
+        theta = y[lay.hull + 1];
+        dz = y[lay.hull_rate];
+        dtheta = y[lay.hull_rate + 1];
+        sc = theta.sin_cos();
+        let (s, c) = sc;
+        let x_hull = ch.speed * t;
+        for i in 0..lay.wheels {
+            let a = ch.stations[i];
+            let zw = y[lay.wheel + i];
+            let dzw = y[lay.wheel_rate + i];
+            let (ze, slope) = model.road.envelope(x_hull + a, ch.wheel_radius);
+            let dze = slope * ch.speed;
+            let w = ch.contact_static[i];
+            let contact = (w + ch.k_t * (ze - zw) + ch.c_t * (dze - dzw)).max(0.0);
+            let fs = ch.k_s * (zw - z - a * s) + ch.c_s * (dzw - dz - a * dtheta * c);
+            dy[lay.wheel + i] = dzw;
+            dy[lay.wheel_rate + i] = (contact - w - fs) / ch.wheel_mass;
+            p.contact[i] = contact;
+            let f = ch.suspension_static[i] + fs;
+            sum_f += f;
+            sum_m += f * a * c;
+        }
+        dy[lay.hull] = dz;
+        dy[lay.hull + 1] = dtheta;
+        p.x_hull = x_hull;
+    } else {
+        p.contact[..ch.stations.len()].copy_from_slice(&ch.contact_static);
+    }
+
+    // --- arm state, damper geometry and forces (they do not depend on accelerations) ---
+    let q = [y[lay.arm], y[lay.arm + 1]];
+    let dq = [y[lay.arm + 2], y[lay.arm + 3]];
+    let q_sc = [q[0].sin_cos(), q[1].sin_cos()];
+    let mut tau = [0.0; 2];
+    for k in 0..2 {
+        let m = model.mounts[k].at_sin_cos(q_sc[k]);
+        let rate = m.lever * dq[k];
+        let o = lay.damper[k];
+        let (s, ds) = (&y[o..o + DAMPER_SLOTS], &mut dy[o..o + DAMPER_SLOTS]);
+        let out = model.dampers[k].eval(m.stroke, rate, cmd[k], s, ds);
+        tau[k] = -out.force * m.lever;
+        p.mount[k] = m;
+        p.damper_rate[k] = rate;
+        p.damper[k] = out;
+    }
+    p.q = q;
+    p.dq = dq;
+
+    // --- hull accelerations, hinge A kinematics and arm accelerations ---
+    let ddq = match &model.motion {
+        Some(motion) => {
+            p.base = motion.at(t, ax, ch.speed);
+            let b = &p.base;
+            model
+                .arm
+                .accelerations(b.theta, b.dtheta, b.ddtheta, [b.ax, b.az], q, dq, tau)
+        }
+        None => {
+            let (ddz, ddtheta, ddq) = match model.coupling {
+                Coupling::OneWay => {
+                    let (ddz, ddth) = ch.hull_accelerations(sum_f, sum_m, sc, dtheta);
+                    let acc_a = hinge_acceleration(ax, az, sc, dtheta, ddz, ddth);
+                    (
+                        ddz,
+                        ddth,
+                        model
+                            .arm
+                            .accelerations(theta, dtheta, ddth, acc_a, q, dq, tau),
+                    )
+                }
+                Coupling::TwoWay => {
+                    coupled_accelerations(model, sum_f, sum_m, theta, dtheta, q, dq, tau)
+                }
+            };
+            dy[lay.hull_rate] = ddz;
+            dy[lay.hull_rate + 1] = ddtheta;
+            let (s, c) = sc;
+            let acc = hinge_acceleration(ax, az, sc, dtheta, ddz, ddtheta);
+            p.base = BaseMotion {
+                x: p.x_hull + ax * c - az * s,
+                z: z + ax * s + az * (c - 1.0),
+                vx: ch.speed - dtheta * (ax * s + az * c),
+                vz: dz + dtheta * (ax * c - az * s),
+                ax: acc[0],
+                az: acc[1],
+                theta,
+                dtheta,
+                ddtheta,
+            };
+            ddq
+        }
+    };
+    p.z_hull = z;
+    p.ddq = ddq;
+    dy[lay.arm] = dq[0];
+    dy[lay.arm + 1] = dq[1];
+    dy[lay.arm + 2] = ddq[0];
+    dy[lay.arm + 3] = ddq[1];
+}
+
+/// World acceleration of hinge A at hull-frame offset `(ax, az)` for hull heave acceleration
+/// `ddz`, `(sin, cos)` of the pitch and its rates (the hull moves forward at constant speed).
+pub fn hinge_acceleration(
+    ax: f64,
+    az: f64,
+    (s, c): (f64, f64),
+    dtheta: f64,
+    ddz: f64,
+    ddtheta: f64,
+) -> [f64; 2] {
+    let w2 = dtheta * dtheta;
+    [
+        -ax * (ddtheta * s + w2 * c) - az * (ddtheta * c - w2 * s),
+        ddz + ax * (ddtheta * c - w2 * s) - az * (ddtheta * s + w2 * c),
+    ]
+}
+
+/// Fastest oscillation [rad/s] and decay [1/s] of the road wheels (none with prescribed motion).
+pub fn fastest_rates(model: &Model) -> (f64, f64) {
+    if model.motion.is_some() {
+        return (0.0, 0.0);
+    }
+    let ch = &model.chassis;
+    (
+        ((ch.k_s + ch.k_t) / ch.wheel_mass).sqrt(),
+        (ch.c_s + ch.c_t) / ch.wheel_mass,
+    )
+}
+
+/// Squared lever [m^2/rad^2] of damper `k` at the nominal pose and the effective inertia of its
+/// joint with the other joint free [kg m^2].
+pub fn damper_inertia(model: &Model, k: usize) -> (f64, f64) {
+    let m = model.arm.mass_matrix(0.0);
+    let inertia = [m[0] - m[1] * m[1] / m[2], m[2] - m[1] * m[1] / m[0]];
+    (model.mounts[k].at(0.0).lever.powi(2), inertia[k])
+}
+
+/// What the controller knows about each damper, from the measured sensors.
+pub fn damper_views(model: &Model, m: &Sensors, kp: f64, kd: f64) -> [DamperView; 2] {
+    let arm = &model.arm;
+    // end-effector deviation and its Jacobian in the hull frame, from the measured joints
+    let pose = arm.pose([0.0, 0.0], 0.0, m.q);
+    let nominal = arm.pose([0.0, 0.0], 0.0, [0.0, 0.0]);
+    let dc = [pose.c[0] - nominal.c[0], pose.c[1] - nominal.c[1]];
+    let j1 = [-pose.c[1], pose.c[0]];
+    let j2 = [-(pose.c[1] - pose.b[1]), pose.c[0] - pose.b[0]];
+    let dc_rate = [
+        j1[0] * m.dq[0] + j2[0] * m.dq[1],
+        j1[1] * m.dq[0] + j2[1] * m.dq[1],
+    ];
+    let f = [kp * dc[0] + kd * dc_rate[0], kp * dc[1] + kd * dc_rate[1]];
+    let tau = [
+        -(j1[0] * f[0] + j1[1] * f[1]),
+        -(j2[0] * f[0] + j2[1] * f[1]),
+    ];
+    let upper = [m.pitch_rate + m.dq[0], m.pitch_rate + m.dq[0] + m.dq[1]];
+    let lower = [m.pitch_rate, m.pitch_rate + m.dq[0]];
+    let mut views = [DamperView::default(); 2];
+    for k in 0..2 {
+        let lever = model.mounts[k].at(m.q[k]).lever;
+        views[k] = DamperView {
+            rate: lever * m.dq[k],
+            lever,
+            upper: upper[k],
+            lower: lower[k],
+            feedback: tau[k],
+        };
+    }
+    views
+}
+
+/// The robot's output sample of `state` from an evaluation already made at it.
+pub fn sample(model: &Model, state: &State, p: &Probe) -> Sample {
+    let b = &p.base;
+    let a = [b.x, model.hinge_height() + b.z];
+    let pose = model.arm.pose(a, b.theta, p.q);
+    let nominal = model.arm.pose(a, b.theta, [0.0, 0.0]);
+    let (s, c) = b.theta.sin_cos();
+    let to_hull = |w: [f64; 2], n: [f64; 2]| {
+        let (dx, dz) = (w[0] - n[0], w[1] - n[1]);
+        [c * dx + s * dz, -s * dx + c * dz]
+    };
+    let n = model.chassis.stations.len();
+    let lay = &model.layout;
+    // C'' = A'' + l1 (p1'' n1 - p1'^2 e1) + l2 (p2'' n2 - p2'^2 e2)
+    let (w1, w2) = (b.dtheta + p.dq[0], b.dtheta + p.dq[0] + p.dq[1]);
+    let (a1, a2) = (b.ddtheta + p.ddq[0], b.ddtheta + p.ddq[0] + p.ddq[1]);
+    let (s1, c1) = pose.p1.sin_cos();
+    let (s2, c2) = pose.p2.sin_cos();
+    let (l1, l2) = (model.arm.l1, model.arm.l2);
+    let acc = [
+        b.ax + l1 * (-a1 * s1 - w1 * w1 * c1) + l2 * (-a2 * s2 - w2 * w2 * c2),
+        b.az + l1 * (a1 * c1 - w1 * w1 * s1) + l2 * (a2 * c2 - w2 * w2 * s2),
+    ];
+    let mut out = Sample {
+        t: state.t,
+        x_a: b.x,
+        z_a: b.z,
+        theta: b.theta,
+        q: p.q,
+        b: pose.b,
+        c: pose.c,
+        d_b: to_hull(pose.b, nominal.b),
+        d_c: to_hull(pose.c, nominal.c),
+        stations: n,
+        f_zi: p.contact,
+        f_z: p.contact[..n].iter().sum(),
+        z_hull: p.z_hull,
+        pitch_rate: b.dtheta,
+        dq: p.dq,
+        damper_rate: p.damper_rate,
+        acc_c: [c * acc[0] + s * acc[1], -s * acc[0] + c * acc[1]],
+        body_acc: p.ddq[0],
+        ..Sample::default()
+    };
+    for i in 0..lay.wheels {
+        out.z_w[i] = state.y[lay.wheel + i];
+    }
+    for k in 0..2 {
+        let r = p.damper[k].force;
+        out.r[k] = r;
+        out.r_axial[k] = r * p.mount[k].cos_angle;
+        out.r_normal[k] = r * p.mount[k].sin_angle;
+        out.i[k] = p.damper[k].current;
+        out.temperature[k] = state.y[lay.damper[k] + SLOT_TEMPERATURE];
+        out.energy[k] = state.y[lay.damper[k] + SLOT_ENERGY];
+    }
+    out
+}
+
+/// The robot's output columns (MODEL.md section 12, then `E1, E2, z_hull`) for `stations`
+/// road-wheel stations.
+pub fn columns(stations: usize) -> Vec<Column> {
+    let mut c = vec![
+        Column::new("t", "s", |s| s.t),
+        Column::new("x_A", "m", |s| s.x_a),
+        Column::new("z_A", "m", |s| s.z_a),
+        Column::new("theta", "rad", |s| s.theta),
+        Column::new("q1", "rad", |s| s.q[0]),
+        Column::new("q2", "rad", |s| s.q[1]),
+        Column::new("B_x", "m", |s| s.b[0]),
+        Column::new("B_z", "m", |s| s.b[1]),
+        Column::new("C_x", "m", |s| s.c[0]),
+        Column::new("C_z", "m", |s| s.c[1]),
+        Column::new("dB_x", "m", |s| s.d_b[0]),
+        Column::new("dB_z", "m", |s| s.d_b[1]),
+        Column::new("dC_x", "m", |s| s.d_c[0]),
+        Column::new("dC_z", "m", |s| s.d_c[1]),
+        Column::new("R1", "N", |s| s.r[0]),
+        Column::new("R2", "N", |s| s.r[1]),
+        Column::new("R1_axial", "N", |s| s.r_axial[0]),
+        Column::new("R1_normal", "N", |s| s.r_normal[0]),
+        Column::new("R2_axial", "N", |s| s.r_axial[1]),
+        Column::new("R2_normal", "N", |s| s.r_normal[1]),
+        Column::new("I1", "A", |s| s.i[0]),
+        Column::new("I2", "A", |s| s.i[1]),
+        Column::new("T1", "degC", |s| s.temperature[0]),
+        Column::new("T2", "degC", |s| s.temperature[1]),
+        Column::new("F_z", "N", |s| s.f_z),
+    ];
+    c.extend((0..stations).map(Column::station));
+    c.extend([
+        Column::new("E1", "J", |s| s.energy[0]),
+        Column::new("E2", "J", |s| s.energy[1]),
+        Column::new("z_hull", "m", |s| s.z_hull),
+    ]);
+    c
+}
+
+/// The robot's degrees of freedom: heave, pitch and the wheels (unless the base motion is
+/// prescribed), then the joints; name, slot of the position, slot of the rate.
+pub fn dofs(lay: &Layout) -> Vec<(String, usize, usize)> {
+    let mut d = Vec::new();
+    if lay.wheels > 0 {
+        d.push(("z".to_string(), lay.hull, lay.hull_rate));
+        d.push(("theta".to_string(), lay.hull + 1, lay.hull_rate + 1));
+        for i in 0..lay.wheels {
+            d.push((format!("z_w{}", i + 1), lay.wheel + i, lay.wheel_rate + i));
+        }
+    }
+    d.push(("q1".to_string(), lay.arm, lay.arm + 2));
+    d.push(("q2".to_string(), lay.arm + 1, lay.arm + 3));
+    d
+}
+
+/// The road's input to the linearised robot at angular frequency `w` [rad/s]: each wheel's
+/// contact `(k_t + j w c_t) / m_w`, delayed by its distance behind the front station.
+pub fn road_input(model: &Model, w: f64) -> Vec<(String, Complex<f64>)> {
+    let ch = &model.chassis;
+    let speed = ch.speed;
+    let front = ch.stations.iter().cloned().fold(f64::MIN, f64::max);
+    (0..model.layout.wheels)
+        .map(|i| {
+            let delay = if speed > 0.0 {
+                (front - ch.stations[i]) / speed
+            } else {
+                0.0
+            };
+            let gain = Complex::new(ch.k_t, w * ch.c_t) / ch.wheel_mass;
+            (
+                format!("z_w{}", i + 1),
+                gain * Complex::from_polar(1.0, -w * delay),
+            )
+        })
+        .collect()
+}
