@@ -95,7 +95,7 @@ const LINEAR_QC: &[&str] = &[
     "quarter_car.damper.damping=800",
     "quarter_car.damper.viscosity_temperature_coefficient=0",
     "control.law=constant",
-    "chassis.speed=2",
+    "quarter_car.speed=2",
 ];
 
 #[test]

@@ -222,3 +222,24 @@ fn a_damper_table_round_trips_through_its_flat_form() {
         assert_eq!(back, d, "{m:?}");
     }
 }
+
+#[test]
+fn the_oscillator_refuses_the_chassis_keys_it_no_longer_reads() {
+    let text = "model = \"quarter-car\"\n[chassis]\nspeed = 1.2\n";
+    let e = Scenario::from_toml_str(text, "t.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("chassis.speed") && e.contains("quarter_car.speed") && e.contains("1.2"),
+        "{e}"
+    );
+    let text = "model = \"quarter-car\"\n[quarter_car]\nspeed = 1.2\nwheel_radius = 0.1\n";
+    let s = Scenario::from_toml_str(text, "t.toml").unwrap();
+    let model = mrarm::sim::Model::build(&s, &|_| Ok(String::new())).unwrap();
+    match &model.plant {
+        mrarm::sim::plant::Plant::QuarterCar(q) => {
+            assert_eq!((q.speed, q.wheel_radius), (1.2, 0.1))
+        }
+        other => panic!("{other:?}"),
+    }
+}

@@ -240,10 +240,10 @@ pub fn nonlinear_frf(
                 sc.terrain.profile = ProfileKind::Flat;
             }
             Input::Road => {
-                let v = sc.chassis.speed;
+                let v = crate::sim::plant::speed(&sc);
                 if v <= 0.0 {
                     return Err(SimError::invalid(
-                        "chassis.speed",
+                        crate::sim::plant::speed_key(&sc),
                         v,
                         "> 0 for a road input",
                     ));

@@ -77,10 +77,8 @@ impl Model {
             None => None,
         };
         let layout = plant.layout(c.wheel_x.len(), motion.is_some());
-        let lo = c.wheel_x.iter().cloned().fold(f64::MAX, f64::min) - 1.0;
-        let hi =
-            c.wheel_x.iter().cloned().fold(f64::MIN, f64::max) + c.speed * s.sim.duration + 1.0;
-        let road = Road::build(&s.terrain, c.wheel_radius, lo, hi, read)?;
+        let (radius, lo, hi) = crate::sim::plant::road_span(s);
+        let road = Road::build(&s.terrain, radius, lo, hi, read)?;
         let mut model = Model {
             scenario: s.clone(),
             layout,

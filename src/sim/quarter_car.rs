@@ -1,7 +1,7 @@
 //! The two-mass oscillator of paper Fig. 3 (MODEL.md section 8): a sprung mass on a suspension
 //! (spring `k` and any damper model) over an unsprung mass on a tyre/track spring `k_t` that can
-//! only push, driven by the road profile under a wheel of `chassis.wheel_radius` at
-//! `chassis.speed`. States: `z_s, z_u, z_s', z_u'` (deviations from static equilibrium) in the
+//! only push, driven by the road profile under a wheel of `quarter_car.wheel_radius` at
+//! `quarter_car.speed`. States: `z_s, z_u, z_s', z_u'` (deviations from static equilibrium) in the
 //! layout's arm block, the damper in damper slot 1.
 //!
 //! `m_s z_s'' = -k (z_s - z_u) - R`, `m_u z_u'' = k (z_s - z_u) + R + (F_t - W)`, with the
@@ -25,6 +25,10 @@ pub struct QuarterCarModel {
     pub k_t: f64,
     /// Static tyre load `W` [N].
     pub static_load: f64,
+    /// Forward speed [m/s].
+    pub speed: f64,
+    /// Wheel radius [m].
+    pub wheel_radius: f64,
 }
 
 impl QuarterCarModel {
@@ -36,6 +40,8 @@ impl QuarterCarModel {
             k: q.stiffness,
             k_t: q.tyre_stiffness,
             static_load: (q.sprung_mass + q.unsprung_mass) * G,
+            speed: q.speed,
+            wheel_radius: q.wheel_radius,
         }
     }
 

@@ -39,6 +39,38 @@ pub fn front_contact_x(s: &Scenario) -> f64 {
     }
 }
 
+/// Forward speed over the road [m/s].
+pub fn speed(s: &Scenario) -> f64 {
+    match s.model {
+        ModelKind::Robot => s.chassis.speed,
+        ModelKind::QuarterCar => s.quarter_car.speed,
+    }
+}
+
+/// The key of that speed.
+pub fn speed_key(s: &Scenario) -> &'static str {
+    let key = match s.model {
+        ModelKind::Robot => "chassis.speed",
+        ModelKind::QuarterCar => "quarter_car.speed",
+    };
+    crate::sim::registry::find(key).map_or(key, |p| p.key.as_str())
+}
+
+/// The road a run needs: the wheel radius whose envelope it follows [m], and the world x range
+/// its contacts cover over the run [m].
+pub fn road_span(s: &Scenario) -> (f64, f64, f64) {
+    let travel = speed(s) * s.sim.duration;
+    match s.model {
+        ModelKind::Robot => {
+            let c = &s.chassis;
+            let lo = c.wheel_x.iter().cloned().fold(f64::MAX, f64::min) - 1.0;
+            let hi = c.wheel_x.iter().cloned().fold(f64::MIN, f64::max) + travel + 1.0;
+            (c.wheel_radius, lo, hi)
+        }
+        ModelKind::QuarterCar => (s.quarter_car.wheel_radius, -1.0, travel + 1.0),
+    }
+}
+
 impl Plant {
     /// The plant a scenario asks for.
     pub fn of(s: &Scenario) -> Plant {

@@ -24,9 +24,9 @@ pub fn rhs(
     let lay = &model.layout;
     let o = lay.arm;
     let (zs, zu, dzs, dzu) = (y[o], y[o + 1], y[o + 2], y[o + 3]);
-    let speed = model.chassis.speed;
+    let speed = qc.speed;
     let x = speed * t;
-    let (zr, slope) = model.road.envelope(x, model.chassis.wheel_radius);
+    let (zr, slope) = model.road.envelope(x, qc.wheel_radius);
     let tyre = (qc.static_load + qc.k_t * (zr - zu)).max(0.0);
     let d = lay.damper[0];
     let (s, ds) = (&y[d..d + DAMPER_SLOTS], &mut dy[d..d + DAMPER_SLOTS]);

@@ -261,6 +261,10 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Suspension stiffness k.", |s| s.quarter_car.stiffness),
     num!("quarter_car.tyre_stiffness", "N/m", 2.5e5, (O(0.0), C(1e10)), None,
         "Tyre/track stiffness k_t (contact can only push).", |s| s.quarter_car.tyre_stiffness),
+    num!("quarter_car.speed", "m/s", 0.6, (C(0.0), C(20.0)), ui(0.1, 3.0, 0.05),
+        "Forward speed of the two-mass oscillator over the road.", |s| s.quarter_car.speed),
+    num!("quarter_car.wheel_radius", "m", 0.07, (O(0.0), C(1.0)), None,
+        "Radius of its wheel, which rolls on the road's envelope.", |s| s.quarter_car.wheel_radius),
 ];
 
 const GAIN_UNIT: &str = GAIN;

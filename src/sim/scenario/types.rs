@@ -488,6 +488,10 @@ pub struct QuarterCar {
     pub stiffness: f64,
     /// Tyre/track stiffness `k_t` [N/m] (default 2.5e5, range (0, 1e10]).
     pub tyre_stiffness: f64,
+    /// Forward speed over the road [m/s] (default 0.6).
+    pub speed: f64,
+    /// Radius of the wheel that rolls on the road's envelope [m] (default 0.07).
+    pub wheel_radius: f64,
     /// Suspension damper: a damper table as `[damper1]`, mounted straight (stroke = suspension travel).
     pub damper: DamperConfig,
 }
@@ -499,6 +503,8 @@ impl Default for QuarterCar {
             unsprung_mass: 6.0,
             stiffness: 2.5e4,
             tyre_stiffness: 2.5e5,
+            speed: 0.6,
+            wheel_radius: 0.07,
             damper: DamperConfig {
                 damper: Damper {
                     kind: DamperKind::Viscous(Viscous { damping: 600.0 }),

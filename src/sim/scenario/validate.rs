@@ -21,6 +21,7 @@ pub fn validate(s: &Scenario) -> SimResult<()> {
     named_choices(s)?;
     wheel_stations(&s.chassis)?;
     prescribed_motion(s)?;
+    oscillator_keys(s)?;
     currents_within_limit(&s.control)?;
     pulse_within_period(&s.control)?;
     for (prefix, d) in DAMPER_TABLES
@@ -195,6 +196,41 @@ fn prescribed_motion(s: &Scenario) -> SimResult<()> {
             "\"two-way\"",
             "\"one-way\" when chassis.motion prescribes the base motion",
         ));
+    }
+    Ok(())
+}
+
+/// The two-mass oscillator has its own speed and wheel radius; the chassis keys that used to
+/// set them are refused with a pointer to the new keys.
+fn oscillator_keys(s: &Scenario) -> SimResult<()> {
+    if s.model != ModelKind::QuarterCar {
+        return Ok(());
+    }
+    let d = Chassis::default();
+    for (old, new, v, dv) in [
+        (
+            "chassis.speed",
+            "quarter_car.speed",
+            s.chassis.speed,
+            d.speed,
+        ),
+        (
+            "chassis.wheel_radius",
+            "quarter_car.wheel_radius",
+            s.chassis.wheel_radius,
+            d.wheel_radius,
+        ),
+    ] {
+        if v != dv {
+            return Err(SimError::invalid(
+                key(old),
+                v,
+                format!(
+                    "left out for model = \"quarter-car\": the two-mass oscillator has its own {}",
+                    key(new)
+                ),
+            ));
+        }
     }
     Ok(())
 }
