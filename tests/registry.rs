@@ -98,7 +98,7 @@ fn defaults_lie_inside_their_bounds_and_slider_ranges_inside_the_valid_range() {
             for v in [ui.lo, ui.hi] {
                 let lo_ok = match p.info.min {
                     Bound::None => true,
-                    Bound::Open(m) => v > m || (v == m && ui.lo == v && false),
+                    Bound::Open(m) => v > m,
                     Bound::Closed(m) => v >= m,
                 };
                 let hi_ok = match p.info.max {

@@ -294,21 +294,12 @@ impl Default for Arm {
 /// ([`crate::sim::damper::bingham::Bingham`], [`crate::sim::damper::bouc_wen::BoucWen`],
 /// [`crate::sim::damper::maxwell::Maxwell`], [`crate::sim::damper::Viscous`]). A key of another
 /// model is an error; `--set damperN.model=...` switches models (see `super::damper_table`).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct DamperConfig {
     /// Where the damper sits.
     pub mount: MountConfig,
     /// The damper itself: force law with its parameters, and heating.
     pub damper: Damper,
-}
-
-impl Default for DamperConfig {
-    fn default() -> Self {
-        DamperConfig {
-            mount: MountConfig::default(),
-            damper: Damper::default(),
-        }
-    }
 }
 
 impl DamperConfig {

@@ -36,8 +36,10 @@ pub fn validate(s: &Scenario) -> SimResult<()> {
 /// Validates one damper table on its own; `p` is its table name (`damper1`, `damper`).
 pub fn validate_damper(p: &str, d: &DamperConfig) -> SimResult<()> {
     let table = DAMPER_TABLES[0];
-    let mut s = Scenario::default();
-    s.damper1 = d.clone();
+    let s = Scenario {
+        damper1: d.clone(),
+        ..Scenario::default()
+    };
     for param in registry::all().iter().filter(|q| q.group == table) {
         if let Some(v) = param.get(&s) {
             param.check(v).map_err(|e| rename_table(e, table, p))?;
