@@ -291,3 +291,49 @@ fn bare_mrarm_prints_help() {
     assert!(bare.status.success());
     assert!(String::from_utf8(bare.stdout).unwrap().contains("simulate"));
 }
+
+#[test]
+fn a_negative_number_reaches_the_range_check() {
+    for args in [
+        &["damper", "--current", "-3"][..],
+        &["frf", "default", "--fmin", "-1"][..],
+        &["modes", "default", "--velocity", "-0.1"][..],
+    ] {
+        let out = mrarm(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("invalid value for") && err.contains("-"),
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("unexpected argument"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn keys_lists_every_key_as_json_with_the_documented_fields() {
+    let out = mrarm(&["keys", "--json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let list = v.as_array().unwrap();
+    assert!(list.len() > 100, "{} keys", list.len());
+    for e in list {
+        for f in ["key", "unit", "default", "min", "max", "choices", "doc"] {
+            assert!(e.get(f).is_some(), "{e} lacks {f}");
+        }
+    }
+    let h = list.iter().find(|e| e["key"] == "terrain.height").unwrap();
+    assert_eq!(
+        (h["unit"].as_str(), h["min"].as_f64(), h["max"].as_f64()),
+        (Some("m"), Some(0.0), Some(0.5))
+    );
+    assert_eq!(h["min_open"], true);
+    let law = list.iter().find(|e| e["key"] == "control.law").unwrap();
+    assert!(law["choices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|c| c == "skyhook"));
+    let seed = list.iter().find(|e| e["key"] == "terrain.seed").unwrap();
+    assert!(seed["max"].is_null());
+}

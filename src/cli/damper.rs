@@ -1,6 +1,6 @@
 //! `mrarm damper`: a sinusoidal stroke test of one damper.
 
-use super::files::{load_scenario, write_file};
+use super::files::{csv_text, load_scenario, write_file};
 use super::table::{format_table, num};
 use crate::sim::damper::{Damper, DamperKind};
 use crate::sim::error::{SimError, SimResult};
@@ -8,7 +8,7 @@ use crate::sim::scenario::validate::validate_damper;
 use crate::sim::scenario::{DamperConfig, DamperModel};
 use crate::sim::stroke::{stroke_test, StrokePoint, StrokeTest};
 use clap::Args;
-use std::fmt::Write as _;
+
 use std::path::PathBuf;
 
 /// Arguments of `mrarm damper`.
@@ -18,19 +18,19 @@ pub struct DamperArgs {
     #[arg(long)]
     pub model: Option<String>,
     /// Coil current [A] (default 0).
-    #[arg(long, conflicts_with = "voltage")]
+    #[arg(allow_negative_numbers = true, long, conflicts_with = "voltage")]
     pub current: Option<f64>,
     /// Several coil currents [A], comma-separated: one loop each, in one CSV with a `current` column.
-    #[arg(long, value_delimiter = ',', conflicts_with_all = ["current", "voltage"])]
+    #[arg(allow_negative_numbers = true, long, value_delimiter = ',', conflicts_with_all = ["current", "voltage"])]
     pub currents: Vec<f64>,
     /// Command voltage [V] (bouc-wen only; converted with the damper's driver gain).
-    #[arg(long)]
+    #[arg(allow_negative_numbers = true, long)]
     pub voltage: Option<f64>,
     /// Stroke amplitude [m].
-    #[arg(long, default_value_t = 0.015)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 0.015)]
     pub amplitude: f64,
     /// Stroke frequency [Hz].
-    #[arg(long, default_value_t = 2.5)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 2.5)]
     pub frequency: f64,
     /// Number of cycles.
     #[arg(long, default_value_t = 3)]
@@ -136,7 +136,7 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
         points_per_cycle: 400,
     };
     if !a.currents.is_empty() {
-        let mut csv = String::from("current,t,x,v,F\n");
+        let mut table = Vec::new();
         let mut rows = vec![];
         for &i in &a.currents {
             if !(i.is_finite() && (0.0..=100.0).contains(&i)) {
@@ -147,14 +147,12 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
                 ));
             }
             let points = stroke_test(&damper, &StrokeTest { current: i, ..test });
-            for p in &points {
-                let _ = writeln!(csv, "{i},{},{},{},{}", p.t, p.x, p.v, p.f);
-            }
+            table.extend(points.iter().map(|p| [i, p.t, p.x, p.v, p.f]));
             let fmax = points.iter().map(|p| p.f.abs()).fold(0.0, f64::max);
             rows.push((format!("{i} A"), num(fmax), "N peak".to_string()));
         }
         return match &a.out {
-            Some(path) => write_file(path, &csv),
+            Some(path) => write_file(path, &csv_text(&["current", "t", "x", "v", "F"], table)),
             None => {
                 print!(
                     "{}",
@@ -176,11 +174,10 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
 
 /// CSV text `t,x,v,F` of a loop.
 pub fn loop_csv(points: &[StrokePoint]) -> String {
-    let mut s = String::from("t,x,v,F\n");
-    for p in points {
-        let _ = writeln!(s, "{},{},{},{}", p.t, p.x, p.v, p.f);
-    }
-    s
+    csv_text(
+        &["t", "x", "v", "F"],
+        points.iter().map(|p| [p.t, p.x, p.v, p.f]),
+    )
 }
 
 /// A table of the last cycle's characteristics.

@@ -1,11 +1,11 @@
 //! `mrarm fluid`: the yield stress of an MR fluid against the field (paper Fig. 8).
 
-use super::files::write_file;
+use super::files::{csv_text, write_file};
 use super::table::{format_table, num};
 use crate::sim::damper::fluid::Fluid;
 use crate::sim::error::{SimError, SimResult};
 use clap::Args;
-use std::fmt::Write as _;
+
 use std::path::PathBuf;
 
 /// Arguments of `mrarm fluid`.
@@ -15,7 +15,7 @@ pub struct FluidArgs {
     #[arg(long, default_value = "MRF-132DG")]
     pub fluid: String,
     /// Highest field [A/m].
-    #[arg(long, default_value_t = 300e3)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 300e3)]
     pub h_max: f64,
     /// Write the curve here (CSV columns H [A/m], tau_y [Pa]).
     #[arg(long)]
@@ -40,12 +40,11 @@ pub fn run(a: &FluidArgs) -> SimResult<()> {
     }
     match &a.out {
         Some(path) => {
-            let mut csv = String::from("H,tau_y\n");
-            for k in 0..=300 {
+            let rows = (0..=300).map(|k| {
                 let h = a.h_max * k as f64 / 300.0;
-                let _ = writeln!(csv, "{h},{}", f.yield_stress(h));
-            }
-            write_file(path, &csv)
+                [h, f.yield_stress(h)]
+            });
+            write_file(path, &csv_text(&["H", "tau_y"], rows))
         }
         None => {
             let rows: Vec<_> = (0..=6)

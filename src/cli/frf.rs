@@ -1,11 +1,11 @@
 //! `mrarm frf`: transmissibility (magnitude and phase) from the linearised model or from
 //! stepped-sine runs of the full model.
 
-use super::files::{load_scenario, write_file};
+use super::files::{csv_text, load_scenario, write_file};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::frf::{linear_frf, nonlinear_frf, Input};
 use clap::Args;
-use std::fmt::Write as _;
+
 use std::path::PathBuf;
 
 /// Arguments of `mrarm frf`.
@@ -20,10 +20,10 @@ pub struct FrfArgs {
     #[arg(long, default_value = "dC_z")]
     pub output: String,
     /// Lowest frequency [Hz].
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 0.5)]
     pub fmin: f64,
     /// Highest frequency [Hz].
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 30.0)]
     pub fmax: f64,
     /// Number of frequencies (log-spaced).
     #[arg(long, default_value_t = 60)]
@@ -32,10 +32,10 @@ pub struct FrfArgs {
     #[arg(long)]
     pub nonlinear: bool,
     /// Excitation amplitude of the stepped sines [m, or rad for theta].
-    #[arg(long, default_value_t = 0.002)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 0.002)]
     pub amplitude: f64,
     /// Rod-speed amplitude for the dampers' equivalent viscous coefficients (linear) [m/s].
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 0.02)]
     pub velocity: f64,
     /// Write `f,magnitude,phase_deg` here; otherwise print it.
     #[arg(long)]
@@ -75,10 +75,10 @@ pub fn run(a: &FrfArgs) -> SimResult<()> {
     } else {
         linear_frf(&s, input, &a.output, &fs, a.velocity, &read)?
     };
-    let mut csv = String::from("f,magnitude,phase_deg\n");
-    for p in &points {
-        let _ = writeln!(csv, "{},{},{}", p.f, p.magnitude, p.phase_deg);
-    }
+    let csv = csv_text(
+        &["f", "magnitude", "phase_deg"],
+        points.iter().map(|p| [p.f, p.magnitude, p.phase_deg]),
+    );
     match &a.out {
         Some(path) => write_file(path, &csv),
         None => {

@@ -17,7 +17,7 @@ pub struct IdentifyArgs {
     #[arg(long)]
     pub column: String,
     /// Only samples at or after this time [s] (e.g. after the bump).
-    #[arg(long, default_value_t = f64::NEG_INFINITY)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = f64::NEG_INFINITY)]
     pub from: f64,
     /// Print JSON.
     #[arg(long)]

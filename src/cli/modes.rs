@@ -14,7 +14,7 @@ pub struct ModesArgs {
     #[arg(long)]
     pub fixed_hull: bool,
     /// Rod-speed amplitude at which MR dampers are replaced by equivalent viscous ones [m/s].
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 0.02)]
     pub velocity: f64,
     /// Print JSON instead of a table.
     #[arg(long)]

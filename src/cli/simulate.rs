@@ -1,14 +1,13 @@
 //! `mrarm simulate`.
 
-use super::files::{load_model, write_file};
+use super::files::{csv_text, load_model, write_file};
 use super::table::{format_table, num};
 use crate::sim::error::SimResult;
 use crate::sim::metrics::Summary;
 use crate::sim::outputs::Sample;
 use crate::sim::run as sim_run;
 use clap::Args;
-use std::fmt::Write as _;
-use std::io::IsTerminal;
+
 use std::path::PathBuf;
 
 /// Arguments of `mrarm simulate`.
@@ -32,15 +31,20 @@ pub fn run(a: &SimulateArgs) -> SimResult<()> {
     let model = load_model(&a.scenario, &a.set)?;
     let columns = Sample::columns_of(&model);
     let table = model.plant.columns(&model);
-    let show_progress = std::io::stderr().is_terminal() && model.scenario.sim.duration >= 60.0;
+    // indicatif draws only on a terminal; short runs finish before it would show
+    let bar = indicatif::ProgressBar::new(1000);
+    if model.scenario.sim.duration < 60.0 {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("simulating {bar:40} {percent:>3} % (eta {eta})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
     let result = sim_run::run(model, a.out.is_some(), &mut |f| {
-        if show_progress {
-            eprint!("\rsimulating: {:3.0} %", f * 100.0);
-            if f >= 1.0 {
-                eprintln!();
-            }
-        }
-    })?;
+        bar.set_position((f * 1000.0) as u64);
+    });
+    bar.finish_and_clear();
+    let result = result?;
     if let Some(path) = &a.out {
         write_file(
             path,
@@ -55,22 +59,6 @@ pub fn run(a: &SimulateArgs) -> SimResult<()> {
         print!("{}", summary_table(&result.summary));
     }
     Ok(())
-}
-
-/// CSV text: a header, then one row per value vector.
-pub fn csv_text(columns: &[String], rows: impl Iterator<Item = Vec<f64>>) -> String {
-    let mut s = columns.join(",");
-    s.push('\n');
-    for values in rows {
-        for (i, v) in values.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
-            }
-            let _ = write!(s, "{v}");
-        }
-        s.push('\n');
-    }
-    s
 }
 
 /// The summary as a readable table.

@@ -1,12 +1,12 @@
 //! `mrarm sweep`: a grid over scenario keys, in parallel on all cores, with a progress bar.
 
-use super::files::{load_scenario, write_file};
+use super::files::{csv_text, load_scenario, write_file};
 use crate::sim::error::SimResult;
 use crate::sim::sweep::{grid, metric, run_point, Axis};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
-use std::fmt::Write as _;
+
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
@@ -64,22 +64,22 @@ pub fn run(a: &SweepArgs) -> SimResult<()> {
         })
         .collect();
     bar.finish_and_clear();
-    let mut csv = axes
+    let header: Vec<String> = axes
         .iter()
         .map(|x| x.key.clone())
         .chain(a.metric.iter().cloned())
-        .collect::<Vec<_>>()
-        .join(",");
-    csv.push('\n');
+        .collect();
+    let mut rows = Vec::with_capacity(points.len());
     for (p, r) in points.iter().zip(results) {
-        let values = r?;
-        let row: Vec<String> = p
-            .iter()
-            .map(|(_, v)| format!("{v}"))
-            .chain(values.iter().map(|v| format!("{v}")))
-            .collect();
-        let _ = writeln!(csv, "{}", row.join(","));
+        let values: Vec<f64> = r?;
+        rows.push(
+            p.iter()
+                .map(|(_, v)| *v)
+                .chain(values)
+                .collect::<Vec<f64>>(),
+        );
     }
+    let csv = csv_text(&header, rows);
     match &a.out {
         Some(path) => write_file(path, &csv),
         None => {

@@ -33,6 +33,7 @@ pub mod mount;
 pub mod outputs;
 pub mod plant;
 pub mod quarter_car;
+pub mod random;
 pub mod registry;
 pub mod rhs;
 pub mod road;

@@ -6,10 +6,9 @@
 pub mod laws;
 
 use crate::sim::damper::Damper;
+use crate::sim::random::{gaussian, seeded, Pcg64};
 use crate::sim::scenario::{Control, Law, Switching};
 use laws::{desired_force, is_dissipative, DamperView, Gains};
-use rand_core::{Rng, SeedableRng};
-use rand_pcg::Pcg64;
 use std::collections::VecDeque;
 
 /// What the feedback sensors read at a controller sample. For the quarter car `q` holds the
@@ -62,7 +61,7 @@ impl Controller {
     pub fn memory(&self) -> Memory {
         Memory {
             delayed: VecDeque::with_capacity(self.delay_samples + 1),
-            rng: Pcg64::seed_from_u64(self.config.seed),
+            rng: seeded(self.config.seed),
         }
     }
 
@@ -171,11 +170,4 @@ impl Controller {
             }
         }
     }
-}
-
-/// A standard normal number (Box-Muller).
-fn gaussian(rng: &mut Pcg64) -> f64 {
-    let u = |r: &mut Pcg64| ((r.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64);
-    let (a, b) = (u(rng), u(rng));
-    (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
 }

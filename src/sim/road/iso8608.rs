@@ -1,8 +1,7 @@
 //! ISO 8608 random road profiles: displacement PSD `G_d(n) = G_d(n0) (n / n0)^-2`,
 //! `n0 = 0.1` cycles/m, synthesised as a sum of cosines with seeded random phases.
 
-use rand_core::{Rng, SeedableRng};
-use rand_pcg::Pcg64;
+use crate::sim::random::{seeded, unit};
 
 /// Reference spatial frequency `n0` [cycles/m].
 pub const N0: f64 = 0.1;
@@ -26,7 +25,7 @@ pub fn class_roughness(class: &str) -> Option<f64> {
 /// Samples the profile at `x_lo + i dx`, `i = 0..count`, relative to the road's start `x_start`
 /// (0 before it, faded in over the first metre). Same seed, same road.
 pub fn synthesize(gd0: f64, seed: u64, x_start: f64, x_lo: f64, dx: f64, count: usize) -> Vec<f64> {
-    let mut rng = Pcg64::seed_from_u64(seed);
+    let mut rng = seeded(seed);
     let mut z = vec![0.0; count];
     let dn = (N_MAX - N_MIN) / COMPONENTS as f64;
     for k in 0..COMPONENTS {
@@ -55,9 +54,4 @@ pub fn synthesize(gd0: f64, seed: u64, x_start: f64, x_lo: f64, dx: f64, count: 
         };
     }
     z
-}
-
-/// Uniform number in [0, 1) from 53 random bits.
-fn unit(rng: &mut Pcg64) -> f64 {
-    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
