@@ -50,20 +50,41 @@ pub fn first_stage(model: &Model, state: &State, sc: &mut Scratch) {
 /// Completes an RK4 step whose first stage [`first_stage`] has evaluated at `state`.
 pub fn rk4_finish(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
     let n = model.layout.len;
-    let t = state.t;
     let cmd = state.command;
-    let y = state.y;
     let mut probe = Probe::default();
+    rk4_finish_with(
+        &mut state.y,
+        n,
+        state.t,
+        h,
+        &mut sc.k,
+        &mut sc.tmp,
+        &mut |t, y, dy| rhs(model, t, y, cmd, dy, &mut probe),
+    );
+    state.t += h;
+}
+
+/// The classical RK4 step of `y' = f(t, y)` on the first `n` components of `y`, from `t` to
+/// `t + h`, whose first stage `k[0] = f(t, y)` has already been evaluated; `k` and `tmp` are
+/// scratch. Every integration in the core (the simulation, the damper rig) takes this step.
+pub fn rk4_finish_with<const N: usize>(
+    y: &mut [f64; N],
+    n: usize,
+    t: f64,
+    h: f64,
+    k: &mut [[f64; N]; 4],
+    tmp: &mut [f64; N],
+    f: &mut dyn FnMut(f64, &[f64; N], &mut [f64; N]),
+) {
+    let y0 = *y;
     for (stage, frac) in [0.5, 0.5, 1.0].into_iter().enumerate() {
         for i in 0..n {
-            sc.tmp[i] = y[i] + frac * h * sc.k[stage][i];
+            tmp[i] = y0[i] + frac * h * k[stage][i];
         }
-        let (_, rest) = sc.k.split_at_mut(stage + 1);
-        rhs(model, t + frac * h, &sc.tmp, cmd, &mut rest[0], &mut probe);
+        let (_, rest) = k.split_at_mut(stage + 1);
+        f(t + frac * h, tmp, &mut rest[0]);
     }
     for i in 0..n {
-        state.y[i] =
-            y[i] + h / 6.0 * (sc.k[0][i] + 2.0 * sc.k[1][i] + 2.0 * sc.k[2][i] + sc.k[3][i]);
+        y[i] = y0[i] + h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     }
-    state.t = t + h;
 }

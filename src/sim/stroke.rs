@@ -2,6 +2,7 @@
 //! (MODEL.md section 10, "Damper characterisation"; Spencer et al. 1997 test conditions).
 
 use crate::sim::damper::{Damper, DamperKind, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
+use crate::sim::integrator::rk4_finish_with;
 
 /// Conditions of a stroke test.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -101,16 +102,17 @@ pub fn drive(
         for k in 0..substeps {
             let t = t0 + k as f64 * h;
             force_at(t, &s, &mut ds[0]);
-            for (stage, frac) in [0.5, 0.5, 1.0].into_iter().enumerate() {
-                for m in 0..DAMPER_SLOTS {
-                    tmp[m] = s[m] + frac * h * ds[stage][m];
-                }
-                let (_, rest) = ds.split_at_mut(stage + 1);
-                force_at(t + frac * h, &tmp, &mut rest[0]);
-            }
-            for m in 0..DAMPER_SLOTS {
-                s[m] += h / 6.0 * (ds[0][m] + 2.0 * ds[1][m] + 2.0 * ds[2][m] + ds[3][m]);
-            }
+            rk4_finish_with(
+                &mut s,
+                DAMPER_SLOTS,
+                t,
+                h,
+                &mut ds,
+                &mut tmp,
+                &mut |t, y, dy| {
+                    force_at(t, y, dy);
+                },
+            );
         }
     }
     points
