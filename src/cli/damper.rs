@@ -1,5 +1,6 @@
 //! `mrarm damper`: a sinusoidal stroke test of one damper.
 
+use super::choice::ModelArg;
 use super::files::{csv_text, load_scenario, write_file};
 use super::table::{format_table, num};
 use crate::sim::damper::{Damper, DamperKind};
@@ -14,9 +15,9 @@ use std::path::PathBuf;
 /// Arguments of `mrarm damper`.
 #[derive(Args, Debug)]
 pub struct DamperArgs {
-    /// Damper model: bingham, bouc-wen, maxwell, viscous, none (default: the scenario's, else bouc-wen).
-    #[arg(long)]
-    pub model: Option<String>,
+    /// Damper model (default: the scenario's, else bouc-wen).
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
     /// Coil current [A] (default 0).
     #[arg(allow_negative_numbers = true, long, conflicts_with = "voltage")]
     pub current: Option<f64>,
@@ -44,17 +45,6 @@ pub struct DamperArgs {
     /// Write the loop here (CSV columns t,x,v,F).
     #[arg(long)]
     pub out: Option<PathBuf>,
-}
-
-fn parse_model(name: &str) -> SimResult<DamperModel> {
-    let v = toml::Value::String(name.to_string());
-    serde::Deserialize::deserialize(v).map_err(|_| {
-        SimError::invalid(
-            "--model",
-            format!("\"{name}\""),
-            "one of bingham, bouc-wen, maxwell, viscous, none",
-        )
-    })
 }
 
 fn positive(key: &str, v: f64, hi: f64, unit: &str) -> SimResult<()> {
@@ -85,8 +75,8 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
             ..DamperConfig::default()
         },
     };
-    if let Some(m) = &a.model {
-        cfg.damper.kind = cfg.damper.kind.switched_to(parse_model(m)?);
+    if let Some(ModelArg(m)) = a.model {
+        cfg.damper.kind = cfg.damper.kind.switched_to(m);
     }
     validate_damper("damper", &cfg)?;
     positive("--amplitude", a.amplitude, 1.0, "m")?;

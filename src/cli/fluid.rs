@@ -1,8 +1,9 @@
 //! `mrarm fluid`: the yield stress of an MR fluid against the field (paper Fig. 8).
 
+use super::choice::FluidArg;
 use super::files::{csv_text, write_file};
 use super::table::{format_table, num};
-use crate::sim::damper::fluid::Fluid;
+
 use crate::sim::error::{SimError, SimResult};
 use clap::Args;
 
@@ -12,8 +13,8 @@ use std::path::PathBuf;
 #[derive(Args, Debug)]
 pub struct FluidArgs {
     /// Fluid name.
-    #[arg(long, default_value = "MRF-132DG")]
-    pub fluid: String,
+    #[arg(long, value_enum, default_value = "MRF-132DG")]
+    pub fluid: FluidArg,
     /// Highest field [A/m].
     #[arg(allow_negative_numbers = true, long, default_value_t = 300e3)]
     pub h_max: f64,
@@ -24,13 +25,7 @@ pub struct FluidArgs {
 
 /// Prints or writes the curve.
 pub fn run(a: &FluidArgs) -> SimResult<()> {
-    let f = Fluid::by_name(&a.fluid).ok_or_else(|| {
-        SimError::invalid(
-            "--fluid",
-            format!("\"{}\"", a.fluid),
-            format!("one of {}", Fluid::names().join(", ")),
-        )
-    })?;
+    let f = &a.fluid.0;
     if !(a.h_max.is_finite() && a.h_max > 0.0 && a.h_max <= 1e7) {
         return Err(SimError::invalid(
             "--h-max",

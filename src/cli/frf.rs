@@ -1,9 +1,10 @@
 //! `mrarm frf`: transmissibility (magnitude and phase) from the linearised model or from
 //! stepped-sine runs of the full model.
 
+use super::choice::InputArg;
 use super::files::{csv_text, load_scenario, write_file};
 use crate::sim::error::{SimError, SimResult};
-use crate::sim::frf::{linear_frf, nonlinear_frf, Input};
+use crate::sim::frf::{linear_frf, nonlinear_frf};
 use clap::Args;
 
 use std::path::PathBuf;
@@ -14,8 +15,8 @@ pub struct FrfArgs {
     /// Scenario TOML file or preset name.
     pub scenario: String,
     /// Excitation: z_A, theta or road.
-    #[arg(long, default_value = "z_A")]
-    pub input: String,
+    #[arg(long, value_enum, default_value = "z_A")]
+    pub input: InputArg,
     /// Response: dC_z, dC_x, dB_z, dB_x, q1, q2, z, theta (robot); z_s, z_u (quarter car).
     #[arg(long, default_value = "dC_z")]
     pub output: String,
@@ -48,7 +49,7 @@ pub struct FrfArgs {
 /// Computes and writes the response.
 pub fn run(a: &FrfArgs) -> SimResult<()> {
     let (s, origin) = load_scenario(&a.scenario, &a.set)?;
-    let input = Input::parse(&a.input)?;
+    let input = a.input.0;
     if !(a.fmin.is_finite() && a.fmin > 0.0 && a.fmax > a.fmin && a.fmax <= 1000.0) {
         return Err(SimError::invalid(
             "--fmin/--fmax",

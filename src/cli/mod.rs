@@ -1,5 +1,6 @@
 //! The `mrarm` command line: batch runs, damper characterisation, preset listing.
 
+mod choice;
 mod damper;
 mod files;
 mod fluid;

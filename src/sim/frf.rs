@@ -33,14 +33,24 @@ pub enum Input {
 }
 
 impl Input {
+    /// Every input.
+    pub const ALL: [Input; 3] = [Input::ZA, Input::Theta, Input::Road];
+
+    /// Its name: `z_A`, `theta` or `road`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Input::ZA => "z_A",
+            Input::Theta => "theta",
+            Input::Road => "road",
+        }
+    }
+
     /// Parses `z_A`, `theta` or `road`.
     pub fn parse(s: &str) -> SimResult<Input> {
-        match s {
-            "z_A" => Ok(Input::ZA),
-            "theta" => Ok(Input::Theta),
-            "road" => Ok(Input::Road),
-            _ => Err(SimError::invalid("--input", s, "z_A, theta or road")),
-        }
+        Input::ALL
+            .into_iter()
+            .find(|i| i.name() == s)
+            .ok_or_else(|| SimError::invalid("--input", s, "z_A, theta or road"))
     }
 
     /// Whether the arm sits on a still hull for this input.
