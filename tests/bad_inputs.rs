@@ -28,6 +28,15 @@ fn default_with(overrides: &[&str]) -> String {
     err_of(presets::find("default").unwrap().text, overrides, &[])
 }
 
+/// The message names `key` with exactly `value` as the rejected value.
+fn assert_rejects(msg: &str, key: &str, value: &str) {
+    let expect = format!("`{key}`: {value} (allowed:");
+    assert!(
+        msg.contains(&expect),
+        "message `{msg}` does not reject `{key}` = {value}"
+    );
+}
+
 fn assert_names(msg: &str, parts: &[&str]) {
     for p in parts {
         assert!(msg.contains(p), "message `{msg}` does not name `{p}`");
@@ -59,11 +68,14 @@ fn negative_mass() {
         &default_with(&["chassis.mass=-5"]),
         &["chassis.mass", "-5", "0 < value"],
     );
+    assert_rejects(&default_with(&["chassis.mass=-5"]), "chassis.mass", "-5");
 }
 
 #[test]
 fn zero_gap() {
-    assert_names(&default_with(&["damper1.gap=0"]), &["damper1.gap", "0"]);
+    let msg = default_with(&["damper1.gap=0"]);
+    assert_rejects(&msg, "damper1.gap", "0");
+    assert_names(&msg, &["0 < value <= 0.01 m"]);
 }
 
 #[test]
@@ -76,17 +88,19 @@ fn rod_wider_than_piston() {
 
 #[test]
 fn zero_duration() {
-    assert_names(&default_with(&["sim.duration=0"]), &["sim.duration", "0"]);
+    let msg = default_with(&["sim.duration=0"]);
+    assert_rejects(&msg, "sim.duration", "0");
+    assert_names(&msg, &["0 < value <= 3600 s"]);
 }
 
 #[test]
 fn nan_in_a_file() {
-    assert_names(&err_of("[arm]\nc1 = nan\n", &[], &[]), &["arm.c1", "NaN"]);
+    assert_rejects(&err_of("[arm]\nc1 = nan\n", &[], &[]), "arm.c1", "NaN");
 }
 
 #[test]
 fn infinite_stiffness() {
-    assert_names(&default_with(&["arm.c2=inf"]), &["arm.c2", "inf"]);
+    assert_rejects(&default_with(&["arm.c2=inf"]), "arm.c2", "inf");
 }
 
 #[test]

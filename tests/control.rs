@@ -143,6 +143,34 @@ fn feedback_beats_passive_off_on_the_default_bump() {
 }
 
 #[test]
+fn sensor_delay_shifts_a_ramp_by_exactly_its_whole_samples() {
+    use mrarm::sim::control::{Controller, Sensors};
+    use mrarm::sim::scenario::Control;
+    for (delay, samples) in [(0.0, 0usize), (0.005, 5), (0.0054, 5), (0.0126, 13)] {
+        let ctrl = Controller::from_config(&Control {
+            delay,
+            sample_rate: 1000.0,
+            ..Control::default()
+        });
+        let mut mem = ctrl.memory();
+        for n in 0usize..40 {
+            let ramp = 1e-3 * n as f64;
+            let truth = Sensors {
+                t: ramp,
+                q: [ramp, -ramp],
+                pitch_rate: 2.0 * ramp,
+                ..Sensors::default()
+            };
+            let seen = ctrl.measure(&truth, &mut mem);
+            // until the delay line is full the first reading stands in
+            let expect = 1e-3 * n.saturating_sub(samples) as f64;
+            assert_eq!(seen.q, [expect, -expect], "delay {delay} s, sample {n}");
+            assert_eq!(seen.pitch_rate, 2.0 * expect);
+        }
+    }
+}
+
+#[test]
 fn sensor_delay_shifts_the_command_by_whole_samples() {
     let run_with = |delay: &str| {
         let d = format!("control.delay={delay}");

@@ -27,21 +27,7 @@ fn arm_modes_match_the_closed_form_eigenvalues() {
     let found = modes(&linearize(&model));
     assert_eq!(found.len(), 2);
     // det(K - w^2 M) = 0 with K = diag(c1, c2) + the gravity stiffness at the nominal pose
-    let a = &s.arm;
-    let (mb, mc, l1, l2) = (a.m_b, a.m_c + a.payload, a.l1, a.l2);
-    let p1 = a.alpha1_deg.to_radians();
-    let p2 = p1 + a.alpha2_deg.to_radians();
-    let cs = a.alpha2_deg.to_radians().cos();
-    let m = [
-        (mb + mc) * l1 * l1 + mc * l2 * l2 + 2.0 * mc * l1 * l2 * cs,
-        mc * l2 * (l2 + l1 * cs),
-        mc * l2 * l2,
-    ];
-    let k = [
-        a.c1 - G * ((mb + mc) * l1 * p1.sin() + mc * l2 * p2.sin()),
-        -G * mc * l2 * p2.sin(),
-        a.c2 - G * mc * l2 * p2.sin(),
-    ];
+    let (m, k) = arm_matrices(&s);
     // (k11 - l m11)(k22 - l m22) - (k12 - l m12)^2 = 0
     let qa = m[0] * m[2] - m[1] * m[1];
     let qb = -(k[0] * m[2] + k[2] * m[0] - 2.0 * k[1] * m[1]);
@@ -63,15 +49,57 @@ fn arm_modes_match_the_closed_form_eigenvalues() {
     }
 }
 
+/// Mass and stiffness matrices `[m11, m12, m22]`, `[k11, k12, k22]` of the arm on a fixed hull at
+/// its nominal pose (gravity included).
+fn arm_matrices(s: &Scenario) -> ([f64; 3], [f64; 3]) {
+    let a = &s.arm;
+    let (mb, mc, l1, l2) = (a.m_b, a.m_c + a.payload, a.l1, a.l2);
+    let p1 = a.alpha1_deg.to_radians();
+    let p2 = p1 + a.alpha2_deg.to_radians();
+    let cs = a.alpha2_deg.to_radians().cos();
+    (
+        [
+            (mb + mc) * l1 * l1 + mc * l2 * l2 + 2.0 * mc * l1 * l2 * cs,
+            mc * l2 * (l2 + l1 * cs),
+            mc * l2 * l2,
+        ],
+        [
+            a.c1 - G * ((mb + mc) * l1 * p1.sin() + mc * l2 * p2.sin()),
+            -G * mc * l2 * p2.sin(),
+            a.c2 - G * mc * l2 * p2.sin(),
+        ],
+    )
+}
+
 #[test]
-fn joint_damping_gives_the_expected_damping_ratio() {
-    // one joint damped lightly: zeta of the mode it dominates close to modal damping b phi^2 / (2 w m)
+fn joint_damping_gives_the_modal_damping_ratio() {
+    // light joint damping B = diag(b1, b2): each mode's damping ratio is, to first order,
+    // zeta = phi' B phi / (2 w phi' M phi) with phi the undamped mode shape
     let s = scenario("default", &["damper1.model=none", "damper2.model=none"]);
     let model = linear_model(&s, 0.02, true, &presets::read_data).unwrap();
     let found = modes(&linearize(&model));
-    assert!(found
-        .iter()
-        .all(|m| m.damping_ratio > 0.0 && m.damping_ratio < 0.05));
+    assert_eq!(found.len(), 2);
+    let (m, k) = arm_matrices(&s);
+    let qa = m[0] * m[2] - m[1] * m[1];
+    let qb = -(k[0] * m[2] + k[2] * m[0] - 2.0 * k[1] * m[1]);
+    let qc = k[0] * k[2] - k[1] * k[1];
+    let disc = (qb * qb - 4.0 * qa * qc).sqrt();
+    for (i, lambda) in [(-qb - disc) / (2.0 * qa), (-qb + disc) / (2.0 * qa)]
+        .into_iter()
+        .enumerate()
+    {
+        let w = lambda.sqrt();
+        let phi = [-(k[1] - lambda * m[1]), k[0] - lambda * m[0]];
+        let modal_mass =
+            m[0] * phi[0] * phi[0] + 2.0 * m[1] * phi[0] * phi[1] + m[2] * phi[1] * phi[1];
+        let modal_damping = s.arm.b1 * phi[0] * phi[0] + s.arm.b2 * phi[1] * phi[1];
+        let zeta = modal_damping / (2.0 * w * modal_mass);
+        assert!(
+            (found[i].damping_ratio / zeta - 1.0).abs() < 0.01,
+            "mode {i}: zeta {} against {zeta}",
+            found[i].damping_ratio
+        );
+    }
     // stiffer MR dampers (more current) damp more
     let on = linear_model(
         &scenario("default", &["control.current1=2", "control.current2=2"]),
