@@ -47,7 +47,7 @@ pub fn mrarm_state() -> String {
     mrarm::app::web::state_json()
 }
 
-/// Test hook (browser): sets a scenario key, e.g. `mrarm_set("control.current1", "2.0")`.
+/// Test hook (browser): sets a scenario key to a value in TOML syntax (see `mrarm keys`).
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn mrarm_set(key: &str, value: &str) {

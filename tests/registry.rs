@@ -243,3 +243,30 @@ fn the_oscillator_refuses_the_chassis_keys_it_no_longer_reads() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn no_key_is_spelled_outside_the_registry() {
+    let mut files = vec![std::path::PathBuf::from("src")];
+    let mut found = Vec::new();
+    while let Some(p) = files.pop() {
+        if p.is_dir() {
+            if p.ends_with("registry") {
+                continue;
+            }
+            for e in std::fs::read_dir(&p).unwrap() {
+                files.push(e.unwrap().path());
+            }
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            let text = std::fs::read_to_string(&p).unwrap();
+            for k in registry::all().iter().filter(|k| k.key.contains('.')) {
+                if text.contains(&format!("\"{}\"", k.key)) {
+                    found.push(format!("{} in {}", k.key, p.display()));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "keys spelled outside the registry: {found:?}"
+    );
+}

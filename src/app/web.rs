@@ -166,13 +166,10 @@ pub fn exchange(app: &mut MrArmApp) {
         "wgpu": app.wgpu_ready,
         "backend": app.backend,
         "frame_ms": [med, p95],
-        "params": {
-            "terrain.height": sc.terrain.height,
-            "chassis.speed": sc.chassis.speed,
-            "control.current1": sc.control.current1,
-            "control.current2": sc.control.current2,
-            "arm.c1": sc.arm.c1,
-        },
+        "params": crate::sim::registry::all()
+            .iter()
+            .filter_map(|p| p.get(sc).map(|v| (p.key.clone(), serde_json::json!(v))))
+            .collect::<serde_json::Map<_, _>>(),
         "widgets": widgets,
     });
     SHARED.with(|s| s.borrow_mut().state_json = json.to_string());

@@ -9,6 +9,7 @@ use crate::sim::error::{SimError, SimResult};
 use crate::sim::motion::Motion;
 use crate::sim::mount::Mount;
 use crate::sim::plant::Plant;
+use crate::sim::registry::key;
 use crate::sim::road::Road;
 use crate::sim::scenario::{Coupling, Scenario};
 use crate::sim::state::{Layout, State, MAX_STATES};
@@ -178,7 +179,7 @@ impl Model {
         let limit = (2.5 / omega.max(1e-12)).min(2.5 / lambda.max(1e-12));
         if dt > limit {
             return Err(SimError::invalid(
-                "sim.dt",
+                key::SIM_DT,
                 dt,
                 format!(
                     "at most {limit:.3e} s for this model (fastest oscillation {omega:.0} rad/s, fastest decay \

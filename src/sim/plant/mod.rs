@@ -15,6 +15,7 @@ use crate::sim::damper::{Damper, DamperModel};
 use crate::sim::model::Model;
 use crate::sim::outputs::{Column, Sample};
 use crate::sim::quarter_car::QuarterCarModel;
+use crate::sim::registry::key;
 use crate::sim::scenario::{ModelKind, Scenario};
 use crate::sim::state::{Layout, State, MAX_STATES};
 use nalgebra::Complex;
@@ -49,11 +50,10 @@ pub fn speed(s: &Scenario) -> f64 {
 
 /// The key of that speed.
 pub fn speed_key(s: &Scenario) -> &'static str {
-    let key = match s.model {
-        ModelKind::Robot => "chassis.speed",
-        ModelKind::QuarterCar => "quarter_car.speed",
-    };
-    crate::sim::registry::find(key).map_or(key, |p| p.key.as_str())
+    match s.model {
+        ModelKind::Robot => key::CHASSIS_SPEED,
+        ModelKind::QuarterCar => key::QUARTER_CAR_SPEED,
+    }
 }
 
 /// The road a run needs: the wheel radius whose envelope it follows [m], and the world x range

@@ -7,9 +7,10 @@
 
 mod damper_keys;
 mod docs;
-mod scenario_keys;
+pub mod scenario_keys;
 
 pub use docs::markdown;
+pub use scenario_keys::key;
 
 use crate::sim::damper::DamperModel;
 use crate::sim::error::{SimError, SimResult};

@@ -7,6 +7,59 @@ use crate::sim::road::iso8608::CLASSES;
 use crate::sim::scenario::{Coupling, Law, ModelKind, ProfileKind, Scenario, Switching};
 use Bound::{Closed as C, None as U, Open as O};
 
+/// The keys that code outside the registry names (in cross-field rules and messages); each is
+/// spelled here once.
+pub mod key {
+    /// `arm.c1`
+    pub const ARM_C1: &str = "arm.c1";
+    /// `chassis.hinge`
+    pub const CHASSIS_HINGE: &str = "chassis.hinge";
+    /// `chassis.motion`
+    pub const CHASSIS_MOTION: &str = "chassis.motion";
+    /// `chassis.speed`
+    pub const CHASSIS_SPEED: &str = "chassis.speed";
+    /// `chassis.wheel_radius`
+    pub const CHASSIS_WHEEL_RADIUS: &str = "chassis.wheel_radius";
+    /// `chassis.wheel_x`
+    pub const CHASSIS_WHEEL_X: &str = "chassis.wheel_x";
+    /// `control.current1`
+    pub const CONTROL_CURRENT1: &str = "control.current1";
+    /// `control.current2`
+    pub const CONTROL_CURRENT2: &str = "control.current2";
+    /// `control.i_max`
+    pub const CONTROL_I_MAX: &str = "control.i_max";
+    /// `control.pulse_current`
+    pub const CONTROL_PULSE_CURRENT: &str = "control.pulse_current";
+    /// `control.pulse_period`
+    pub const CONTROL_PULSE_PERIOD: &str = "control.pulse_period";
+    /// `control.pulse_width`
+    pub const CONTROL_PULSE_WIDTH: &str = "control.pulse_width";
+    /// `quarter_car.speed`
+    pub const QUARTER_CAR_SPEED: &str = "quarter_car.speed";
+    /// `quarter_car.wheel_radius`
+    pub const QUARTER_CAR_WHEEL_RADIUS: &str = "quarter_car.wheel_radius";
+    /// `sim.coupling`
+    pub const SIM_COUPLING: &str = "sim.coupling";
+    /// `sim.dt`
+    pub const SIM_DT: &str = "sim.dt";
+    /// `sim.duration`
+    pub const SIM_DURATION: &str = "sim.duration";
+    /// `sim.output_rate`
+    pub const SIM_OUTPUT_RATE: &str = "sim.output_rate";
+    /// `terrain.class`
+    pub const TERRAIN_CLASS: &str = "terrain.class";
+    /// `terrain.height`
+    pub const TERRAIN_HEIGHT: &str = "terrain.height";
+    /// `terrain.length`
+    pub const TERRAIN_LENGTH: &str = "terrain.length";
+    /// `terrain.path`
+    pub const TERRAIN_PATH: &str = "terrain.path";
+    /// `terrain.profile`
+    pub const TERRAIN_PROFILE: &str = "terrain.profile";
+    /// `terrain.spacing`
+    pub const TERRAIN_SPACING: &str = "terrain.spacing";
+}
+
 const fn ui(lo: f64, hi: f64, step: f64) -> Option<Ui> {
     Some(Ui {
         lo,
@@ -39,7 +92,7 @@ const fn info(
 
 /// A real-valued key: name, unit, default, (min, max), slider, doc, then the field it reads.
 macro_rules! num {
-    ($name:literal, $unit:expr, $d:expr, $range:expr, $ui:expr, $doc:literal, |$s:ident| $f:expr) => {
+    ($name:expr, $unit:expr, $d:expr, $range:expr, $ui:expr, $doc:literal, |$s:ident| $f:expr) => {
         RootEntry {
             info: info(
                 $name,
@@ -61,7 +114,7 @@ macro_rules! num {
 
 /// A whole-number key.
 macro_rules! int {
-    ($name:literal, $d:expr, $range:expr, $doc:literal, |$s:ident| $f:expr) => {
+    ($name:expr, $d:expr, $range:expr, $doc:literal, |$s:ident| $f:expr) => {
         RootEntry {
             info: info(
                 $name,
@@ -83,7 +136,7 @@ macro_rules! int {
 
 /// A key that is not a plain number (validated by its type and the cross-field rules).
 macro_rules! other {
-    ($name:literal, $unit:literal, $kind:expr, $d:expr, $doc:literal) => {
+    ($name:expr, $unit:literal, $kind:expr, $d:expr, $doc:literal) => {
         RootEntry {
             info: info($name, $unit, $kind, $d, (U, U), None, $doc),
             get: None,
@@ -122,14 +175,14 @@ pub(super) static ENTRIES: &[RootEntry] = &[
     other!("model", "", Kind::Choice(models), DefaultValue::Text("robot"),
         "What is simulated: the tracked robot with its arm, or the two-mass oscillator of paper Fig. 3."),
     // [sim]
-    num!("sim.duration", "s", 8.0, (O(0.0), C(3600.0)), ui(1.0, 60.0, 0.5),
+    num!(key::SIM_DURATION, "s", 8.0, (O(0.0), C(3600.0)), ui(1.0, 60.0, 0.5),
         "Simulated time.", |s| s.sim.duration),
-    num!("sim.output_rate", "Hz", 500.0, (C(1.0), C(1e5)), None,
+    num!(key::SIM_OUTPUT_RATE, "Hz", 500.0, (C(1.0), C(1e5)), None,
         "Output samples per second.", |s| s.sim.output_rate),
-    other!("sim.coupling", "", Kind::Choice(couplings), DefaultValue::Text("one-way"),
+    other!(key::SIM_COUPLING, "", Kind::Choice(couplings), DefaultValue::Text("one-way"),
         "\"one-way\": the arm is rigid for the hull and the hull drives the arm (the paper's method); \"two-way\": the arm's reaction at A acts on the hull."),
     RootEntry {
-        info: info("sim.dt", "s", Kind::Number, DefaultValue::Absent, (C(1e-6), C(2e-3)), None,
+        info: info(key::SIM_DT, "s", Kind::Number, DefaultValue::Absent, (C(1e-6), C(2e-3)), None,
             "Largest RK4 step. Leave it out for the automatic step: 1e-3 s, reduced where the wheels or a damper need less for stability (1e-4 s with a Bouc-Wen damper)."),
         get: Some(|s: &Scenario| s.sim.dt),
         set: Some(|s: &mut Scenario, v: f64| {
@@ -140,38 +193,38 @@ pub(super) static ENTRIES: &[RootEntry] = &[
     num!("sim.settle_band", "m", 1e-3, (O(0.0), C(1.0)), None,
         "Half-width of the band that defines the settling time of C.", |s| s.sim.settle_band),
     // [terrain]
-    other!("terrain.profile", "", Kind::Choice(profiles), DefaultValue::Text("step"),
+    other!(key::TERRAIN_PROFILE, "", Kind::Choice(profiles), DefaultValue::Text("step"),
         "Road profile: flat, one rectangular step, a series of steps, a sine, an ISO 8608 random road or a CSV file."),
-    num!("terrain.height", "m", 0.06, (O(0.0), C(0.5)), ui(0.005, 0.065, 0.001),
+    num!(key::TERRAIN_HEIGHT, "m", 0.06, (O(0.0), C(0.5)), ui(0.005, 0.065, 0.001),
         "Height of the rectangular protrusion; below 0.95 chassis.wheel_radius for the robot.", |s| s.terrain.height),
-    num!("terrain.length", "m", 0.25, (O(0.0), C(100.0)), ui(0.02, 2.0, 0.01),
+    num!(key::TERRAIN_LENGTH, "m", 0.25, (O(0.0), C(100.0)), ui(0.02, 2.0, 0.01),
         "Length of the protrusion along x.", |s| s.terrain.length),
     num!("terrain.start", "m", 1.94, (C(-100.0), C(1e4)), None,
         "World x of the first leading edge, or where a sine or random road begins (x = 0 is the hull's CG at t = 0).", |s| s.terrain.start),
     int!("terrain.count", 3, (C(1.0), C(1000.0)),
         "Number of protrusions of \"steps\".", |s| s.terrain.count),
-    num!("terrain.spacing", "m", 1.5, (O(0.0), C(1000.0)), None,
+    num!(key::TERRAIN_SPACING, "m", 1.5, (O(0.0), C(1000.0)), None,
         "Leading edge to leading edge of \"steps\"; must exceed terrain.length.", |s| s.terrain.spacing),
     num!("terrain.amplitude", "m", 0.02, (O(0.0), C(0.5)), None,
         "Amplitude of the sine road.", |s| s.terrain.amplitude),
     num!("terrain.wavelength", "m", 1.0, (C(0.05), C(1000.0)), None,
         "Wavelength of the sine road.", |s| s.terrain.wavelength),
-    other!("terrain.class", "", Kind::Choice(classes), DefaultValue::Text("C"),
+    other!(key::TERRAIN_CLASS, "", Kind::Choice(classes), DefaultValue::Text("C"),
         "ISO 8608 road class, A (best) to H."),
     int!("terrain.seed", 1, (C(0.0), U),
         "Seed of the random road; the same seed gives the same road everywhere.", |s| s.terrain.seed),
-    other!("terrain.path", "", Kind::Path, DefaultValue::Text(""),
+    other!(key::TERRAIN_PATH, "", Kind::Path, DefaultValue::Text(""),
         "CSV file with header x,z [m], for profile \"file\"."),
     // [chassis]
-    num!("chassis.speed", "m/s", 0.6, (C(0.0), C(20.0)), ui(0.1, 3.0, 0.05),
+    num!(key::CHASSIS_SPEED, "m/s", 0.6, (C(0.0), C(20.0)), ui(0.1, 3.0, 0.05),
         "Forward speed (constant).", |s| s.chassis.speed),
     num!("chassis.mass", "kg", 180.0, (O(0.0), C(1e5)), None,
         "Hull mass without the arm.", |s| s.chassis.mass),
     num!("chassis.pitch_inertia", "kg m^2", 25.0, (O(0.0), C(1e6)), None,
         "Hull pitch inertia about its own CG, without the arm.", |s| s.chassis.pitch_inertia),
-    other!("chassis.wheel_x", "m", Kind::List, DefaultValue::List(&[-0.44, -0.22, 0.0, 0.22, 0.44]),
+    other!(key::CHASSIS_WHEEL_X, "m", Kind::List, DefaultValue::List(&[-0.44, -0.22, 0.0, 0.22, 0.44]),
         "Road-wheel stations, x in the hull frame from the hull's CG: 2 to 12 values in [-20, 20], spread over at least 1 mm."),
-    num!("chassis.wheel_radius", "m", 0.07, (O(0.0), C(1.0)), None,
+    num!(key::CHASSIS_WHEEL_RADIUS, "m", 0.07, (O(0.0), C(1.0)), None,
         "Road-wheel radius (sets the envelope the wheel centre follows).", |s| s.chassis.wheel_radius),
     num!("chassis.wheel_mass", "kg", 4.0, (O(0.0), C(1e3)), None,
         "Unsprung mass per station.", |s| s.chassis.wheel_mass),
@@ -183,11 +236,11 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Track/ground contact stiffness per station.", |s| s.chassis.track_stiffness),
     num!("chassis.track_damping", "N s/m", 200.0, (C(0.0), C(1e6)), None,
         "Track/ground contact damping per station.", |s| s.chassis.track_damping),
-    other!("chassis.hinge", "m", Kind::List, DefaultValue::List(&[0.30, 0.20]),
+    other!(key::CHASSIS_HINGE, "m", Kind::List, DefaultValue::List(&[0.30, 0.20]),
         "Hinge A in the hull frame from the hull's CG, [a_x, a_z], each in [-10, 10]."),
     num!("chassis.cg_height", "m", 0.30, (O(0.0), C(5.0)), None,
         "Height of the hull's CG above flat ground at rest; places the robot in world coordinates, does not change the dynamics.", |s| s.chassis.cg_height),
-    other!("chassis.motion", "", Kind::Path, DefaultValue::Absent,
+    other!(key::CHASSIS_MOTION, "", Kind::Path, DefaultValue::Absent,
         "Optional CSV t,z_A,theta[,x_A] of measured base motion; when set it replaces the chassis model (one-way coupling only)."),
     // [arm]
     num!("arm.l1", "m", 0.70, (O(0.0), C(10.0)), None, "Length of link AB.", |s| s.arm.l1),
@@ -202,7 +255,7 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Mass of the gripper at C without payload (paper: m_C).", |s| s.arm.m_c),
     num!("arm.payload", "kg", 0.0, (C(0.0), C(1e4)), ui(0.0, 20.0, 0.1),
         "Payload held at C.", |s| s.arm.payload),
-    num!("arm.c1", "N m/rad", 10000.0, (O(0.0), C(1e8)), ui(500.0, 50_000.0, 100.0),
+    num!(key::ARM_C1, "N m/rad", 10000.0, (O(0.0), C(1e8)), ui(500.0, 50_000.0, 100.0),
         "Torsional stiffness of the rotary assembly at A (paper: c1).", |s| s.arm.c1),
     num!("arm.c2", "N m/rad", 4500.0, (O(0.0), C(1e8)), ui(200.0, 20_000.0, 50.0),
         "Torsional stiffness of the rotary assembly at B (paper: c2).", |s| s.arm.c2),
@@ -213,11 +266,11 @@ pub(super) static ENTRIES: &[RootEntry] = &[
     // [control]
     other!("control.law", "", Kind::Choice(laws), DefaultValue::Text("constant"),
         "Control law of the damper currents."),
-    num!("control.current1", "A", 1.0, (C(0.0), C(100.0)), ui(0.0, 2.0, 0.01),
+    num!(key::CONTROL_CURRENT1, "A", 1.0, (C(0.0), C(100.0)), ui(0.0, 2.0, 0.01),
         "Current of damper 1 for law \"constant\"; at most control.i_max.", |s| s.control.current1),
-    num!("control.current2", "A", 1.0, (C(0.0), C(100.0)), ui(0.0, 2.0, 0.01),
+    num!(key::CONTROL_CURRENT2, "A", 1.0, (C(0.0), C(100.0)), ui(0.0, 2.0, 0.01),
         "Current of damper 2 for law \"constant\"; at most control.i_max.", |s| s.control.current2),
-    num!("control.i_max", "A", 2.0, (O(0.0), C(100.0)), None,
+    num!(key::CONTROL_I_MAX, "A", 2.0, (O(0.0), C(100.0)), None,
         "Largest current the driver delivers.", |s| s.control.i_max),
     num!("control.sample_rate", "Hz", 1000.0, (C(1.0), C(1e5)), None,
         "Controller sample rate (zero-order hold between samples).", |s| s.control.sample_rate),
@@ -233,11 +286,11 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Stiffness of the clipped feedback on dC.", |s| s.control.feedback_kp),
     num!("control.feedback_kd", "N s/m", 400.0, (C(0.0), C(1e7)), ui(0.0, 5000.0, 10.0),
         "Damping of the clipped feedback on dC'.", |s| s.control.feedback_kd),
-    num!("control.pulse_current", "A", 2.0, (C(0.0), C(100.0)), ui(0.0, 2.0, 0.01),
+    num!(key::CONTROL_PULSE_CURRENT, "A", 2.0, (C(0.0), C(100.0)), ui(0.0, 2.0, 0.01),
         "Current during a pulse of law \"pulse\"; at most control.i_max.", |s| s.control.pulse_current),
-    num!("control.pulse_period", "s", 0.1, (O(0.0), C(100.0)), ui(0.01, 1.0, 0.01),
+    num!(key::CONTROL_PULSE_PERIOD, "s", 0.1, (O(0.0), C(100.0)), ui(0.01, 1.0, 0.01),
         "Pulse period.", |s| s.control.pulse_period),
-    num!("control.pulse_width", "s", 0.05, (C(0.0), C(100.0)), ui(0.0, 1.0, 0.005),
+    num!(key::CONTROL_PULSE_WIDTH, "s", 0.05, (C(0.0), C(100.0)), ui(0.0, 1.0, 0.005),
         "Pulse width; at most control.pulse_period.", |s| s.control.pulse_width),
     num!("control.noise_angle", "rad", 0.0, (C(0.0), C(1.0)), None,
         "Standard deviation of the joint-angle sensors' noise.", |s| s.control.noise_angle),
@@ -261,9 +314,9 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Suspension stiffness k.", |s| s.quarter_car.stiffness),
     num!("quarter_car.tyre_stiffness", "N/m", 2.5e5, (O(0.0), C(1e10)), None,
         "Tyre/track stiffness k_t (contact can only push).", |s| s.quarter_car.tyre_stiffness),
-    num!("quarter_car.speed", "m/s", 0.6, (C(0.0), C(20.0)), ui(0.1, 3.0, 0.05),
+    num!(key::QUARTER_CAR_SPEED, "m/s", 0.6, (C(0.0), C(20.0)), ui(0.1, 3.0, 0.05),
         "Forward speed of the two-mass oscillator over the road.", |s| s.quarter_car.speed),
-    num!("quarter_car.wheel_radius", "m", 0.07, (O(0.0), C(1.0)), None,
+    num!(key::QUARTER_CAR_WHEEL_RADIUS, "m", 0.07, (O(0.0), C(1.0)), None,
         "Radius of its wheel, which rolls on the road's envelope.", |s| s.quarter_car.wheel_radius),
 ];
 

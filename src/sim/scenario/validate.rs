@@ -4,7 +4,7 @@
 use super::types::*;
 use crate::sim::damper::DamperKind;
 use crate::sim::error::{SimError, SimResult};
-use crate::sim::registry::{self, DAMPER_TABLES};
+use crate::sim::registry::{self, key, DAMPER_TABLES};
 use crate::sim::state::MAX_WHEELS;
 
 /// Most integration steps of one run with an explicit `sim.dt`.
@@ -63,16 +63,12 @@ fn rename_table(e: SimError, from: &str, to: &str) -> SimError {
     }
 }
 
-fn key(k: &str) -> &str {
-    registry::find(k).map_or(k, |p| p.key.as_str())
-}
-
 /// Work and memory bounds of one run.
 fn run_length(s: &Scenario) -> SimResult<()> {
     if let Some(dt) = s.sim.dt {
         if s.sim.duration / dt > MAX_STEPS {
             return Err(SimError::invalid(
-                key("sim.duration"),
+                key::SIM_DURATION,
                 s.sim.duration,
                 format!("at most {MAX_STEPS:e} steps of sim.dt = {dt} s"),
             ));
@@ -80,7 +76,7 @@ fn run_length(s: &Scenario) -> SimResult<()> {
     }
     if s.sim.duration * s.sim.output_rate > MAX_SAMPLES {
         return Err(SimError::invalid(
-            key("sim.output_rate"),
+            key::SIM_OUTPUT_RATE,
             s.sim.output_rate,
             format!(
                 "at most {MAX_SAMPLES:e} output samples in all (sim.duration = {} s)",
@@ -97,10 +93,11 @@ fn step_below_wheel(s: &Scenario) -> SimResult<()> {
     let steps = matches!(t.profile, ProfileKind::Step | ProfileKind::Steps);
     if steps && s.model == ModelKind::Robot && t.height >= 0.95 * s.chassis.wheel_radius {
         return Err(SimError::invalid(
-            key("terrain.height"),
+            key::TERRAIN_HEIGHT,
             t.height,
             format!(
-                "below 0.95 chassis.wheel_radius = {:.4} m: a road wheel meets a higher step as a wall",
+                "below 0.95 {} = {:.4} m: a road wheel meets a higher step as a wall",
+                key::CHASSIS_WHEEL_RADIUS,
                 0.95 * s.chassis.wheel_radius
             ),
         ));
@@ -111,9 +108,9 @@ fn step_below_wheel(s: &Scenario) -> SimResult<()> {
 fn steps_spacing(t: &Terrain) -> SimResult<()> {
     if t.profile == ProfileKind::Steps && t.spacing <= t.length {
         return Err(SimError::invalid(
-            key("terrain.spacing"),
+            key::TERRAIN_SPACING,
             t.spacing,
-            format!("terrain.length ({}) < value <= 1000 m", t.length),
+            format!("{} ({}) < value <= 1000 m", key::TERRAIN_LENGTH, t.length),
         ));
     }
     Ok(())
@@ -124,22 +121,25 @@ fn named_choices(s: &Scenario) -> SimResult<()> {
     let t = &s.terrain;
     if crate::sim::road::iso8608::class_roughness(&t.class).is_none() {
         return Err(SimError::invalid(
-            key("terrain.class"),
+            key::TERRAIN_CLASS,
             format!("\"{}\"", t.class),
             "one of \"A\" to \"H\"",
         ));
     }
     if t.profile == ProfileKind::File && t.path.trim().is_empty() {
         return Err(SimError::invalid(
-            key("terrain.path"),
+            key::TERRAIN_PATH,
             "\"\"",
-            "a CSV file with header x,z when terrain.profile = \"file\"",
+            format!(
+                "a CSV file with header x,z when {} = \"file\"",
+                key::TERRAIN_PROFILE
+            ),
         ));
     }
     if let Some(m) = &s.chassis.motion {
         if m.trim().is_empty() {
             return Err(SimError::invalid(
-                key("chassis.motion"),
+                key::CHASSIS_MOTION,
                 "\"\"",
                 "a CSV path with header t,z_A,theta[,x_A], or leave it out",
             ));
@@ -149,7 +149,7 @@ fn named_choices(s: &Scenario) -> SimResult<()> {
 }
 
 fn wheel_stations(c: &Chassis) -> SimResult<()> {
-    let k = key("chassis.wheel_x");
+    let k = key::CHASSIS_WHEEL_X;
     let n = c.wheel_x.len();
     if !(2..=MAX_WHEELS).contains(&n) {
         return Err(SimError::invalid(
@@ -178,7 +178,7 @@ fn wheel_stations(c: &Chassis) -> SimResult<()> {
             "stations spread over at least 1 mm (otherwise pitch has no support)",
         ));
     }
-    let h = key("chassis.hinge");
+    let h = key::CHASSIS_HINGE;
     for (i, &x) in c.hinge.iter().enumerate() {
         if !(x.is_finite() && (-10.0..=10.0).contains(&x)) {
             return Err(SimError::invalid(
@@ -194,9 +194,12 @@ fn wheel_stations(c: &Chassis) -> SimResult<()> {
 fn prescribed_motion(s: &Scenario) -> SimResult<()> {
     if s.chassis.motion.is_some() && s.sim.coupling == Coupling::TwoWay {
         return Err(SimError::invalid(
-            key("sim.coupling"),
+            key::SIM_COUPLING,
             "\"two-way\"",
-            "\"one-way\" when chassis.motion prescribes the base motion",
+            format!(
+                "\"one-way\" when {} prescribes the base motion",
+                key::CHASSIS_MOTION
+            ),
         ));
     }
     Ok(())
@@ -211,25 +214,25 @@ fn oscillator_keys(s: &Scenario) -> SimResult<()> {
     let d = Chassis::default();
     for (old, new, v, dv) in [
         (
-            "chassis.speed",
-            "quarter_car.speed",
+            key::CHASSIS_SPEED,
+            key::QUARTER_CAR_SPEED,
             s.chassis.speed,
             d.speed,
         ),
         (
-            "chassis.wheel_radius",
-            "quarter_car.wheel_radius",
+            key::CHASSIS_WHEEL_RADIUS,
+            key::QUARTER_CAR_WHEEL_RADIUS,
             s.chassis.wheel_radius,
             d.wheel_radius,
         ),
     ] {
         if v != dv {
             return Err(SimError::invalid(
-                key(old),
+                old,
                 v,
                 format!(
                     "left out for model = \"quarter-car\": the two-mass oscillator has its own {}",
-                    key(new)
+                    new
                 ),
             ));
         }
@@ -239,15 +242,15 @@ fn oscillator_keys(s: &Scenario) -> SimResult<()> {
 
 fn currents_within_limit(c: &Control) -> SimResult<()> {
     for (k, v) in [
-        ("control.current1", c.current1),
-        ("control.current2", c.current2),
-        ("control.pulse_current", c.pulse_current),
+        (key::CONTROL_CURRENT1, c.current1),
+        (key::CONTROL_CURRENT2, c.current2),
+        (key::CONTROL_PULSE_CURRENT, c.pulse_current),
     ] {
         if v > c.i_max {
             return Err(SimError::invalid(
-                key(k),
+                k,
                 v,
-                format!("0 <= value <= control.i_max = {} A", c.i_max),
+                format!("0 <= value <= {} = {} A", key::CONTROL_I_MAX, c.i_max),
             ));
         }
     }
@@ -257,9 +260,13 @@ fn currents_within_limit(c: &Control) -> SimResult<()> {
 fn pulse_within_period(c: &Control) -> SimResult<()> {
     if c.pulse_width > c.pulse_period {
         return Err(SimError::invalid(
-            key("control.pulse_width"),
+            key::CONTROL_PULSE_WIDTH,
             c.pulse_width,
-            format!("0 <= value <= control.pulse_period = {} s", c.pulse_period),
+            format!(
+                "0 <= value <= {} = {} s",
+                key::CONTROL_PULSE_PERIOD,
+                c.pulse_period
+            ),
         ));
     }
     Ok(())
