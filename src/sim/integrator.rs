@@ -64,6 +64,9 @@ pub fn rk4_finish(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
     state.t += h;
 }
 
+/// A right-hand side `f(t, y, dy)` that writes `y'` into `dy`.
+pub type Derivative<'a, const N: usize> = dyn FnMut(f64, &[f64; N], &mut [f64; N]) + 'a;
+
 /// The classical RK4 step of `y' = f(t, y)` on the first `n` components of `y`, from `t` to
 /// `t + h`, whose first stage `k[0] = f(t, y)` has already been evaluated; `k` and `tmp` are
 /// scratch. Every integration in the core (the simulation, the damper rig) takes this step.
@@ -74,7 +77,7 @@ pub fn rk4_finish_with<const N: usize>(
     h: f64,
     k: &mut [[f64; N]; 4],
     tmp: &mut [f64; N],
-    f: &mut dyn FnMut(f64, &[f64; N], &mut [f64; N]),
+    f: &mut Derivative<N>,
 ) {
     let y0 = *y;
     for (stage, frac) in [0.5, 0.5, 1.0].into_iter().enumerate() {
