@@ -11,7 +11,14 @@ fn step(h: f64, len: f64, x0: f64) -> Road {
         start: x0,
         ..Terrain::default()
     };
-    Road::build(&t, 0.07, -1.0, 10.0, &|_| unreachable!()).unwrap()
+    Road::build(
+        &t,
+        (0.07, "chassis.wheel_radius"),
+        -1.0,
+        10.0,
+        &|_| unreachable!(),
+    )
+    .unwrap()
 }
 
 /// The definition, by brute force over 20001 contact points plus the two corners of the step
@@ -90,7 +97,10 @@ fn tabulated_profile_reproduces_the_closed_form_step() {
         path: "step.csv".into(),
         ..Terrain::default()
     };
-    let grid = Road::build(&t, 0.07, -0.5, 5.0, &|_| Ok(text.clone())).unwrap();
+    let grid = Road::build(&t, (0.07, "chassis.wheel_radius"), -0.5, 5.0, &|_| {
+        Ok(text.clone())
+    })
+    .unwrap();
     let exact = step(0.06, 0.25, 2.0);
     for k in 0..300 {
         let x = 1.85 + k as f64 * 0.002;
@@ -113,7 +123,14 @@ fn iso8608_roads_are_reproducible_and_scale_with_class() {
             start: 0.0,
             ..Terrain::default()
         };
-        Road::build(&t, 0.07, 0.0, 200.0, &|_| unreachable!()).unwrap()
+        Road::build(
+            &t,
+            (0.07, "chassis.wheel_radius"),
+            0.0,
+            200.0,
+            &|_| unreachable!(),
+        )
+        .unwrap()
     };
     let rms = |r: &Road| {
         ((0..190_000)

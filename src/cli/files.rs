@@ -68,10 +68,87 @@ pub fn load_model(arg: &str, overrides: &[String]) -> SimResult<Model> {
 
 /// Writes text to a file, naming it on failure.
 pub fn write_file(path: &Path, text: &str) -> SimResult<()> {
-    std::fs::write(path, text).map_err(|e| SimError::Io {
+    let file = Atomic::create(path)?;
+    std::fs::write(&file.tmp, text).map_err(|e| io_error(&file.tmp, e))?;
+    file.commit()
+}
+
+fn io_error(path: &Path, e: std::io::Error) -> SimError {
+    SimError::Io {
         file: path.display().to_string(),
         message: e.to_string(),
-    })
+    }
+}
+
+/// A file written under a temporary name beside its final one and renamed when complete, so a
+/// killed run never leaves a truncated file under the final name.
+struct Atomic {
+    tmp: PathBuf,
+    path: PathBuf,
+}
+
+impl Atomic {
+    fn create(path: &Path) -> SimResult<Atomic> {
+        let mut name = path.file_name().unwrap_or_default().to_os_string();
+        name.push(".tmp");
+        Ok(Atomic {
+            tmp: path.with_file_name(name),
+            path: path.to_path_buf(),
+        })
+    }
+
+    fn commit(self) -> SimResult<()> {
+        std::fs::rename(&self.tmp, &self.path).map_err(|e| io_error(&self.path, e))
+    }
+}
+
+/// A CSV file written row by row as a run makes its samples (through the `csv` crate), under a
+/// temporary name until [`CsvFile::finish`].
+pub struct CsvFile {
+    file: Atomic,
+    writer: csv::Writer<std::io::BufWriter<std::fs::File>>,
+    field: String,
+}
+
+impl CsvFile {
+    /// Creates the file and writes the header.
+    pub fn create<H: AsRef<str>>(path: &Path, header: &[H]) -> SimResult<CsvFile> {
+        let file = Atomic::create(path)?;
+        let f = std::fs::File::create(&file.tmp).map_err(|e| io_error(&file.tmp, e))?;
+        let mut writer = csv::Writer::from_writer(std::io::BufWriter::new(f));
+        writer
+            .write_record(header.iter().map(|h| h.as_ref()))
+            .map_err(|e| io_error(&file.tmp, e.into()))?;
+        Ok(CsvFile {
+            file,
+            writer,
+            field: String::new(),
+        })
+    }
+
+    /// Writes one row of numbers (shortest round-trip form).
+    pub fn row(&mut self, values: impl IntoIterator<Item = f64>) -> SimResult<()> {
+        use std::fmt::Write as _;
+        for v in values {
+            self.field.clear();
+            let _ = write!(self.field, "{v}");
+            self.writer
+                .write_field(&self.field)
+                .map_err(|e| io_error(&self.file.tmp, e.into()))?;
+        }
+        self.writer
+            .write_record(None::<&[u8]>)
+            .map_err(|e| io_error(&self.file.tmp, e.into()))
+    }
+
+    /// Flushes the file and gives it its final name.
+    pub fn finish(mut self) -> SimResult<()> {
+        self.writer
+            .flush()
+            .map_err(|e| io_error(&self.file.tmp, e))?;
+        drop(self.writer);
+        self.file.commit()
+    }
 }
 
 /// CSV text written with the `csv` crate: the header, then one row per value list (numbers in

@@ -1,6 +1,6 @@
 //! `mrarm simulate`.
 
-use super::files::{csv_text, load_model, write_file};
+use super::files::{load_model, write_file, CsvFile};
 use super::table::{format_table, num};
 use crate::sim::error::SimResult;
 use crate::sim::metrics::Summary;
@@ -40,23 +40,37 @@ pub fn run(a: &SimulateArgs) -> SimResult<()> {
         indicatif::ProgressStyle::with_template("simulating {bar:40} {percent:>3} % (eta {eta})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let result = sim_run::run(model, a.out.is_some(), &mut |f| {
-        bar.set_position((f * 1000.0) as u64);
-    });
+    // the time series streams to disk: memory stays flat however long the run
+    let mut csv = match &a.out {
+        Some(path) => Some(CsvFile::create(path, &columns)?),
+        None => None,
+    };
+    let mut failed = None;
+    let result = sim_run::run_streaming(
+        model,
+        &mut |x| {
+            if let (Some(w), None) = (csv.as_mut(), &failed) {
+                if let Err(e) = w.row(table.iter().map(|c| c.value(x))) {
+                    failed = Some(e);
+                }
+            }
+        },
+        &mut |f| bar.set_position((f * 1000.0) as u64),
+    );
     bar.finish_and_clear();
-    let result = result?;
-    if let Some(path) = &a.out {
-        write_file(
-            path,
-            &csv_text(&columns, result.samples.iter().map(|x| x.values_of(&table))),
-        )?;
+    let summary = result?;
+    if let Some(e) = failed {
+        return Err(e);
+    }
+    if let Some(w) = csv {
+        w.finish()?;
     }
     if let Some(path) = &a.summary {
-        let json = serde_json::to_string_pretty(&result.summary).unwrap_or_default();
+        let json = serde_json::to_string_pretty(&summary).unwrap_or_default();
         write_file(path, &(json + "\n"))?;
     }
     if a.out.is_none() && a.summary.is_none() {
-        print!("{}", summary_table(&result.summary));
+        print!("{}", summary_table(&summary));
     }
     Ok(())
 }

@@ -17,6 +17,7 @@
 //! driver that the command line, the apps and the tests share.
 
 pub mod arm;
+pub mod budget;
 pub mod chassis;
 pub mod control;
 pub mod coupled;

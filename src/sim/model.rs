@@ -2,6 +2,7 @@
 //! scenario (MuJoCo's `mjModel`).
 
 use crate::sim::arm::ArmModel;
+use crate::sim::budget;
 use crate::sim::chassis::ChassisModel;
 use crate::sim::control::Controller;
 use crate::sim::damper::{Damper, DamperKind};
@@ -9,7 +10,7 @@ use crate::sim::error::{SimError, SimResult};
 use crate::sim::motion::Motion;
 use crate::sim::mount::Mount;
 use crate::sim::plant::Plant;
-use crate::sim::registry::key;
+use crate::sim::registry::{self, key};
 use crate::sim::road::Road;
 use crate::sim::scenario::{Coupling, Scenario};
 use crate::sim::state::{Layout, State, MAX_STATES};
@@ -78,8 +79,8 @@ impl Model {
             None => None,
         };
         let layout = plant.layout(c.wheel_x.len(), motion.is_some());
-        let (radius, lo, hi) = crate::sim::plant::road_span(s);
-        let road = Road::build(&s.terrain, radius, lo, hi, read)?;
+        let (wheel, lo, hi) = crate::sim::plant::road_span(s);
+        let road = Road::build(&s.terrain, wheel, lo, hi, read)?;
         let mut model = Model {
             scenario: s.clone(),
             layout,
@@ -101,52 +102,102 @@ impl Model {
                 model.check_dt(dt)?;
                 dt
             }
-            None => model.auto_dt(),
+            None => {
+                let dt = model.auto_dt();
+                if dt < budget::MIN_DT {
+                    let stiff = model.stiffest_key();
+                    return Err(SimError::invalid(
+                        &stiff,
+                        registry::find(&stiff)
+                            .and_then(|p| p.get(s))
+                            .map_or_else(|| "this value".to_string(), |v| v.to_string()),
+                        format!(
+                            "a model whose automatic step stays at least {:.0e} s: this part needs \
+                             {dt:.1e} s (too stiff); make it softer",
+                            budget::MIN_DT
+                        ),
+                    ));
+                }
+                dt
+            }
         };
+        budget::within(
+            key::SIM_DURATION,
+            s.sim.duration,
+            "integration steps",
+            s.sim.duration / model.dt,
+            budget::MAX_STEPS,
+            &format!("the step is {:.1e} s: shorten the run", model.dt),
+        )?;
         Ok(model)
     }
 
     /// The fastest oscillation [rad/s] and the fastest decay rate [1/s] of the model's linear
     /// parts (wheels; each damper in its stiffest regime), estimated at the nominal pose.
     pub fn fastest_rates(&self) -> (f64, f64) {
-        let (mut omega, mut lambda) = self.plant.fastest_rates(self);
+        (0..2).fold(self.plant.fastest_rates(self), |(w, l), k| {
+            let (dw, dl) = self.damper_rates(k);
+            (w.max(dw), l.max(dl))
+        })
+    }
+
+    /// The fastest oscillation [rad/s] and decay [1/s] that damper `k` adds.
+    fn damper_rates(&self, k: usize) -> (f64, f64) {
+        let i_max = self.controller.max_current(k);
+        let (lever2, inertia_k) = self.plant.damper_inertia(self, k);
+        let d = &self.dampers[k];
+        // viscosity may fall by up to this factor as the damper warms
+        let hot = 1.0
+            / d.thermal
+                .viscosity_factor(d.thermal.ambient + 60.0)
+                .max(1e-3);
+        let (rate, w) = match &d.kind {
+            DamperKind::None | DamperKind::BoucWen(_) => (0.0, 0.0),
+            DamperKind::Viscous(c) => (c.damping * hot * lever2 / inertia_k, 0.0),
+            DamperKind::Bingham(b) => {
+                let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+                let tau = b.fluid.yield_stress(b.field(i_max));
+                let plastic = b.yield_force(0.0, eta, tau) + b.seal_friction;
+                (
+                    (plastic / b.smooth_velocity + b.viscous_coefficient(eta)) * lever2 / inertia_k,
+                    0.0,
+                )
+            }
+            DamperKind::Maxwell(mx) => {
+                let eta = mx.inner.fluid.viscosity_40
+                    * d.thermal.viscosity_factor(d.thermal.ambient)
+                    / hot;
+                let rate = mx.series_stiffness / mx.inner.viscous_coefficient(eta);
+                (
+                    rate,
+                    ((mx.series_stiffness + mx.parallel_stiffness) * lever2 / inertia_k).sqrt(),
+                )
+            }
+        };
+        (w, rate)
+    }
+
+    /// The key of the stiffest part of the model: the one that sets the automatic step.
+    pub fn stiffest_key(&self) -> String {
+        let need = |(w, l): (f64, f64)| (w / 0.4).max(l / 1.5);
+        let mut best = (
+            need(self.plant.fastest_rates(self)),
+            self.plant.stiffness_key().to_string(),
+        );
         for k in 0..2 {
-            let i_max = self.controller.max_current(k);
-            let (lever2, inertia_k) = self.plant.damper_inertia(self, k);
-            let d = &self.dampers[k];
-            // viscosity may fall by up to this factor as the damper warms
-            let hot = 1.0
-                / d.thermal
-                    .viscosity_factor(d.thermal.ambient + 60.0)
-                    .max(1e-3);
-            let (rate, w) = match &d.kind {
-                DamperKind::None | DamperKind::BoucWen(_) => (0.0, 0.0),
-                DamperKind::Viscous(c) => (c.damping * hot * lever2 / inertia_k, 0.0),
-                DamperKind::Bingham(b) => {
-                    let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
-                    let tau = b.fluid.yield_stress(b.field(i_max));
-                    let plastic = b.yield_force(0.0, eta, tau) + b.seal_friction;
-                    (
-                        (plastic / b.smooth_velocity + b.viscous_coefficient(eta)) * lever2
-                            / inertia_k,
-                        0.0,
-                    )
-                }
-                DamperKind::Maxwell(mx) => {
-                    let eta = mx.inner.fluid.viscosity_40
-                        * d.thermal.viscosity_factor(d.thermal.ambient)
-                        / hot;
-                    let rate = mx.series_stiffness / mx.inner.viscous_coefficient(eta);
-                    (
-                        rate,
-                        ((mx.series_stiffness + mx.parallel_stiffness) * lever2 / inertia_k).sqrt(),
-                    )
-                }
-            };
-            lambda = lambda.max(rate);
-            omega = omega.max(w);
+            let n = need(self.damper_rates(k));
+            if n > best.0 {
+                let key = match &self.dampers[k].kind {
+                    DamperKind::Bingham(_) => "smooth_velocity",
+                    DamperKind::Maxwell(_) => "series_stiffness",
+                    DamperKind::Viscous(_) => "damping",
+                    _ => "model",
+                };
+                let table = crate::sim::plant::damper_table(&self.scenario, k);
+                best = (n, format!("{table}.{key}"));
+            }
         }
-        (omega, lambda)
+        best.1
     }
 
     /// The automatic step: [`DEFAULT_DT`], reduced so that RK4 stays well inside its stability

@@ -1,12 +1,14 @@
 //! The driver every front end shares: steps the model with controller samples and output
 //! samples falling exactly on step boundaries, and checks that the state stays finite.
 
+use crate::sim::budget;
 use crate::sim::control::{Memory, Sensors};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::integrator::{first_stage, rk4_finish, Scratch};
 use crate::sim::metrics::{Metrics, Summary};
 use crate::sim::model::Model;
 use crate::sim::outputs::Sample;
+use crate::sim::registry::key;
 use crate::sim::state::State;
 
 /// Joint deviation beyond which the small-oscillation arm model is declared diverged [rad].
@@ -153,26 +155,53 @@ pub struct RunResult {
     pub summary: Summary,
 }
 
-/// Runs a model for its scenario's duration. `keep` keeps the samples; `progress` gets the
-/// fraction done now and then.
+/// Runs a model for its scenario's duration. `keep` keeps the samples (at most
+/// [`budget::MAX_KEPT_SAMPLES`]); `progress` gets the fraction done now and then.
 pub fn run(model: Model, keep: bool, progress: &mut dyn FnMut(f64)) -> SimResult<RunResult> {
+    let mut samples = Vec::new();
+    if keep {
+        let sim = &model.scenario.sim;
+        let n = sim.duration * sim.output_rate + 1.0;
+        budget::within(
+            key::SIM_OUTPUT_RATE,
+            sim.output_rate,
+            "output samples kept in memory",
+            n,
+            budget::MAX_KEPT_SAMPLES,
+            "lower it, shorten the run, or stream the samples to a file (mrarm simulate --out)",
+        )?;
+        samples.reserve(n as usize);
+    }
+    let summary = run_streaming(
+        model,
+        &mut |s| {
+            if keep {
+                samples.push(*s);
+            }
+        },
+        progress,
+    )?;
+    Ok(RunResult { samples, summary })
+}
+
+/// Runs a model for its scenario's duration, handing every output sample to `on_sample` as it
+/// is made (nothing is kept); returns the metrics.
+pub fn run_streaming(
+    model: Model,
+    on_sample: &mut dyn FnMut(&Sample),
+    progress: &mut dyn FnMut(f64),
+) -> SimResult<Summary> {
     let duration = model.scenario.sim.duration;
     let mut metrics = Metrics::new(&model);
-    let mut samples = Vec::new();
     let mut sim = Simulation::new(model);
     let chunks = 50;
     for c in 1..=chunks {
         let t_end = duration * c as f64 / chunks as f64;
         sim.advance(t_end, &mut |s| {
             metrics.add(s);
-            if keep {
-                samples.push(*s);
-            }
+            on_sample(s);
         })?;
         progress(c as f64 / chunks as f64);
     }
-    Ok(RunResult {
-        samples,
-        summary: metrics.summary(),
-    })
+    Ok(metrics.summary())
 }

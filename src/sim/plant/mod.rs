@@ -56,18 +56,31 @@ pub fn speed_key(s: &Scenario) -> &'static str {
     }
 }
 
-/// The road a run needs: the wheel radius whose envelope it follows [m], and the world x range
-/// its contacts cover over the run [m].
-pub fn road_span(s: &Scenario) -> (f64, f64, f64) {
+/// The road a run needs: the wheel radius whose envelope it follows [m] and its key, and the
+/// world x range its contacts cover over the run [m].
+pub fn road_span(s: &Scenario) -> ((f64, &'static str), f64, f64) {
     let travel = speed(s) * s.sim.duration;
     match s.model {
         ModelKind::Robot => {
             let c = &s.chassis;
             let lo = c.wheel_x.iter().cloned().fold(f64::MAX, f64::min) - 1.0;
             let hi = c.wheel_x.iter().cloned().fold(f64::MIN, f64::max) + travel + 1.0;
-            (c.wheel_radius, lo, hi)
+            ((c.wheel_radius, key::CHASSIS_WHEEL_RADIUS), lo, hi)
         }
-        ModelKind::QuarterCar => (s.quarter_car.wheel_radius, -1.0, travel + 1.0),
+        ModelKind::QuarterCar => (
+            (s.quarter_car.wheel_radius, key::QUARTER_CAR_WHEEL_RADIUS),
+            -1.0,
+            travel + 1.0,
+        ),
+    }
+}
+
+/// The table of damper `k` in the scenario (for messages that name its keys).
+pub fn damper_table(s: &Scenario, k: usize) -> &'static str {
+    use crate::sim::registry::DAMPER_TABLES;
+    match s.model {
+        ModelKind::Robot => DAMPER_TABLES[k.min(1)],
+        ModelKind::QuarterCar => DAMPER_TABLES[2],
     }
 }
 
@@ -123,6 +136,14 @@ impl Plant {
         match self {
             Plant::Robot => robot::fastest_rates(model),
             Plant::QuarterCar(qc) => quarter_car::fastest_rates(qc),
+        }
+    }
+
+    /// The key of the plant's own stiffest part (the wheel hop).
+    pub fn stiffness_key(&self) -> &'static str {
+        match self {
+            Plant::Robot => key::CHASSIS_WHEEL_MASS,
+            Plant::QuarterCar(_) => key::QUARTER_CAR_UNSPRUNG_MASS,
         }
     }
 

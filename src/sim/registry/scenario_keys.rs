@@ -10,6 +10,10 @@ use Bound::{Closed as C, None as U, Open as O};
 /// The keys that code outside the registry names (in cross-field rules and messages); each is
 /// spelled here once.
 pub mod key {
+    /// `quarter_car.unsprung_mass`
+    pub const QUARTER_CAR_UNSPRUNG_MASS: &str = "quarter_car.unsprung_mass";
+    /// `chassis.wheel_mass`
+    pub const CHASSIS_WHEEL_MASS: &str = "chassis.wheel_mass";
     /// `arm.c1`
     pub const ARM_C1: &str = "arm.c1";
     /// `chassis.hinge`
@@ -226,7 +230,7 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Road-wheel stations, x in the hull frame from the hull's CG: 2 to 12 values in [-20, 20], spread over at least 1 mm."),
     num!(key::CHASSIS_WHEEL_RADIUS, "m", 0.07, (O(0.0), C(1.0)), None,
         "Road-wheel radius (sets the envelope the wheel centre follows).", |s| s.chassis.wheel_radius),
-    num!("chassis.wheel_mass", "kg", 4.0, (O(0.0), C(1e3)), None,
+    num!(key::CHASSIS_WHEEL_MASS, "kg", 4.0, (O(0.0), C(1e3)), None,
         "Unsprung mass per station.", |s| s.chassis.wheel_mass),
     num!("chassis.suspension_stiffness", "N/m", 2.5e4, (O(0.0), C(1e8)), None,
         "Suspension stiffness per station.", |s| s.chassis.suspension_stiffness),
@@ -308,7 +312,7 @@ pub(super) static ENTRIES: &[RootEntry] = &[
     // [quarter_car]
     num!("quarter_car.sprung_mass", "kg", 50.0, (O(0.0), C(1e5)), None,
         "Sprung mass m_s of the two-mass oscillator.", |s| s.quarter_car.sprung_mass),
-    num!("quarter_car.unsprung_mass", "kg", 6.0, (O(0.0), C(1e5)), None,
+    num!(key::QUARTER_CAR_UNSPRUNG_MASS, "kg", 6.0, (O(0.0), C(1e5)), None,
         "Unsprung mass m_u.", |s| s.quarter_car.unsprung_mass),
     num!("quarter_car.stiffness", "N/m", 2.5e4, (O(0.0), C(1e9)), None,
         "Suspension stiffness k.", |s| s.quarter_car.stiffness),

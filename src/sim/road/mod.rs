@@ -6,6 +6,7 @@
 
 pub mod iso8608;
 
+use crate::sim::budget;
 use crate::sim::error::SimResult;
 use crate::sim::scenario::{ProfileKind, Terrain};
 use crate::sim::table_csv::{check_increasing, parse_numeric_csv};
@@ -47,10 +48,12 @@ pub enum Road {
 
 impl Road {
     /// Builds the road for wheels of radius `r` [m] covering world x in `[x_lo, x_hi]`.
-    /// `read` gives the text of a profile file named in the scenario.
+    /// `read` gives the text of a profile file named in the scenario. A tabulated road larger
+    /// than [`budget::MAX_ROAD_NODES`] (or costlier than [`budget::MAX_ROAD_WORK`]) is refused,
+    /// naming `radius_key`.
     pub fn build(
         t: &Terrain,
-        r: f64,
+        (r, radius_key): (f64, &str),
         x_lo: f64,
         x_hi: f64,
         read: &dyn Fn(&str) -> SimResult<String>,
@@ -81,7 +84,36 @@ impl Road {
         }
         let dx = (r / 20.0).min(1e-3);
         let lo = x_lo - 2.0 * r;
-        let count = ((x_hi + 2.0 * r - lo) / dx).ceil() as usize + 1;
+        let nodes = ((x_hi + 2.0 * r - lo) / dx).ceil() + 1.0;
+        // the envelope searches 2 r / dx nodes around each; the random road sums its cosines
+        let per_node = 2.0 * (r / dx).floor()
+            + 1.0
+            + if t.profile == ProfileKind::Iso8608 {
+                iso8608::COMPONENTS as f64
+            } else {
+                0.0
+            };
+        let change = format!(
+            "the road is {:.0} m long at dx = {dx:.1e} m: raise {radius_key} or shorten the run",
+            x_hi - x_lo
+        );
+        budget::within(
+            radius_key,
+            r,
+            "road nodes",
+            nodes,
+            budget::MAX_ROAD_NODES,
+            &change,
+        )?;
+        budget::within(
+            radius_key,
+            r,
+            "operations to tabulate the road",
+            nodes * per_node,
+            budget::MAX_ROAD_WORK,
+            &change,
+        )?;
+        let count = nodes as usize;
         let ground: Vec<f64> = match t.profile {
             ProfileKind::Sine => (0..count)
                 .map(|i| {

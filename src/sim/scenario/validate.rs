@@ -7,10 +7,7 @@ use crate::sim::error::{SimError, SimResult};
 use crate::sim::registry::{self, key, DAMPER_TABLES};
 use crate::sim::state::MAX_WHEELS;
 
-/// Most integration steps of one run with an explicit `sim.dt`.
-pub const MAX_STEPS: f64 = 2.0e8;
-/// Most output samples of one run.
-pub const MAX_SAMPLES: f64 = 5.0e7;
+use crate::sim::budget::{MAX_SAMPLES, MAX_STEPS};
 
 /// Validates a whole scenario. `Ok` means a model can be built from it.
 pub fn validate(s: &Scenario) -> SimResult<()> {
