@@ -4,6 +4,19 @@
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
     use clap::Parser;
+    // a closed pipe (`mrarm keys | head`) ends the output quietly, as with other Unix tools
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let text = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .unwrap_or("");
+        if text.contains("failed printing to stdout") && text.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default_hook(info);
+    }));
     let cli = mrarm::cli::Cli::parse();
     #[cfg(feature = "app")]
     if cli.command.is_none() {

@@ -247,3 +247,51 @@ fn a_step_higher_than_the_wheel_radius() {
         &["terrain.height", "0.08", "wheel_radius"],
     );
 }
+
+#[test]
+fn a_model_too_stiff_for_the_smallest_step_names_the_stiff_key() {
+    let msg = default_with(&["chassis.wheel_mass=1e-5"]);
+    assert_rejects(&msg, "chassis.wheel_mass", "0.00001");
+    assert_names(&msg, &["too stiff", "1e-6 s"]);
+    let msg = default_with(&["damper2.smooth_velocity=1e-9"]);
+    assert_rejects(&msg, "damper2.smooth_velocity", "0.000000001");
+}
+
+#[test]
+fn a_road_grid_too_large_is_refused_with_its_estimate() {
+    let msg = default_with(&["chassis.wheel_radius=1e-6", "terrain.profile=iso8608"]);
+    assert_rejects(&msg, "chassis.wheel_radius", "0.000001");
+    assert_names(&msg, &["road nodes", "this needs 1.54e8"]);
+}
+
+#[test]
+fn too_many_steps_are_refused_before_running() {
+    let msg = default_with(&["sim.duration=3600", "chassis.wheel_mass=0.01"]);
+    assert_rejects(&msg, "sim.duration", "3600");
+    assert_names(&msg, &["integration steps", "shorten the run"]);
+}
+
+#[test]
+fn a_run_that_would_keep_too_many_samples_is_refused() {
+    let model = mrarm::sim::Model::build(
+        &Scenario::from_toml_with_overrides(
+            presets::find("default").unwrap().text,
+            "default",
+            &["sim.duration=600".into(), "sim.output_rate=10000".into()],
+        )
+        .unwrap(),
+        &presets::read_data,
+    )
+    .unwrap();
+    let e = mrarm::sim::run(model, true, &mut |_| {})
+        .unwrap_err()
+        .to_string();
+    assert_rejects(&e, "sim.output_rate", "10000");
+    assert_names(&e, &["kept in memory", "--out"]);
+}
+
+#[test]
+fn a_very_deep_key_is_refused_without_overflowing() {
+    let deep = format!("{}=1", vec!["a"; 100_000].join("."));
+    assert_names(&default_with(&[&deep]), &["at most 4 parts"]);
+}

@@ -24,7 +24,7 @@ fn arm_modes_match_the_closed_form_eigenvalues() {
         ],
     );
     let model = linear_model(&s, 0.02, true, &presets::read_data).unwrap();
-    let found = modes(&linearize(&model));
+    let found = modes(&linearize(&model).unwrap()).unwrap();
     assert_eq!(found.len(), 2);
     // det(K - w^2 M) = 0 with K = diag(c1, c2) + the gravity stiffness at the nominal pose
     let (m, k) = arm_matrices(&s);
@@ -77,7 +77,7 @@ fn joint_damping_gives_the_modal_damping_ratio() {
     // zeta = phi' B phi / (2 w phi' M phi) with phi the undamped mode shape
     let s = scenario("default", &["damper1.model=none", "damper2.model=none"]);
     let model = linear_model(&s, 0.02, true, &presets::read_data).unwrap();
-    let found = modes(&linearize(&model));
+    let found = modes(&linearize(&model).unwrap()).unwrap();
     assert_eq!(found.len(), 2);
     let (m, k) = arm_matrices(&s);
     let qa = m[0] * m[2] - m[1] * m[1];
@@ -115,7 +115,10 @@ fn joint_damping_gives_the_modal_damping_ratio() {
         &presets::read_data,
     )
     .unwrap();
-    assert!(modes(&linearize(&on))[0].damping_ratio > modes(&linearize(&off))[0].damping_ratio);
+    assert!(
+        modes(&linearize(&on).unwrap()).unwrap()[0].damping_ratio
+            > modes(&linearize(&off).unwrap()).unwrap()[0].damping_ratio
+    );
 }
 
 const LINEAR_QC: &[&str] = &[
@@ -200,4 +203,23 @@ fn stepped_sines_of_linear_scenarios_match_the_linear_response() {
             );
         }
     }
+}
+
+#[test]
+fn a_degenerate_bouc_wen_damper_is_an_error_not_a_hang() {
+    let s = scenario(
+        "default",
+        &[
+            "damper1.model=bouc-wen",
+            "damper1.gamma=0",
+            "damper1.beta=0",
+        ],
+    );
+    let e = linear_model(&s, 0.02, true, &presets::read_data)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("damper1") && e.contains("bouc-wen") && e.contains("gamma"),
+        "{e}"
+    );
 }

@@ -28,8 +28,8 @@ pub struct ModesArgs {
 pub fn run(a: &ModesArgs) -> SimResult<()> {
     let (s, origin) = load_scenario(&a.scenario, &a.set)?;
     let model = linear_model(&s, a.velocity, a.fixed_hull, &|p| origin.read(p))?;
-    let lin = linearize(&model);
-    let ms = modes(&lin);
+    let lin = linearize(&model)?;
+    let ms = modes(&lin)?;
     let [d1, d2] = crate::sim::plant::Plant::of(&s).dampers(&s);
     let c_eq = [
         equivalent_damping(&d1, a.velocity, s.control.current1),

@@ -115,7 +115,7 @@ pub fn linear_frf(
     read: ReadFile,
 ) -> SimResult<Vec<FrfPoint>> {
     let model = linear_model(s, v_eq, input.fixed_hull(), read)?;
-    let lin = linearize(&model);
+    let lin = linearize(&model)?;
     let n = lin.pos.len();
     let c = output_row(&model, &lin.names, output)?;
     // input columns: d(accelerations)/d(input and its derivatives)

@@ -10,6 +10,7 @@ use crate::sim::damper::thermal::Thermal;
 use crate::sim::damper::{Damper, DamperKind, Viscous};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::model::Model;
+use crate::sim::registry::DAMPER_TABLES;
 use crate::sim::rhs::{rhs, Probe};
 use crate::sim::scenario::{DamperConfig, ProfileKind, Scenario};
 use crate::sim::state::MAX_STATES;
@@ -54,19 +55,21 @@ pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scen
         return Err(SimError::invalid("--velocity", v, "0 < value <= 10 m/s"));
     }
     let mut l = s.clone();
-    let currents = [s.control.current1, s.control.current2];
-    l.damper1 = as_viscous(
-        &s.damper1,
-        equivalent_damping(&s.damper1.damper, v, currents[0]),
-    );
-    l.damper2 = as_viscous(
-        &s.damper2,
-        equivalent_damping(&s.damper2.damper, v, currents[1]),
-    );
-    l.quarter_car.damper = as_viscous(
-        &s.quarter_car.damper,
-        equivalent_damping(&s.quarter_car.damper.damper, v, currents[0]),
-    );
+    let currents = [s.control.current1, s.control.current2, s.control.current1];
+    let tables = [&mut l.damper1, &mut l.damper2, &mut l.quarter_car.damper];
+    for ((table, name), i) in tables.into_iter().zip(DAMPER_TABLES).zip(currents) {
+        let c = equivalent_damping(&table.damper, v, i);
+        if !c.is_finite() {
+            return Err(SimError::Physics {
+                message: format!(
+                    "{name} (model \"{}\") has no finite equivalent viscous damping at {v} m/s: \
+                     check its parameters (a Bouc-Wen damper needs gamma + beta > 0)",
+                    crate::sim::scenario::model_name(table.model())
+                ),
+            });
+        }
+        *table = as_viscous(table, c);
+    }
     l.terrain.profile = ProfileKind::Flat;
     l.chassis.motion = fixed_hull.then(|| FIXED.to_string());
     if fixed_hull {
@@ -106,8 +109,9 @@ pub struct Linear {
     pub a: DMatrix<f64>,
 }
 
-/// Linearises a model at its initial (equilibrium) state.
-pub fn linearize(model: &Model) -> Linear {
+/// Linearises a model at its initial (equilibrium) state; a matrix that is not finite (a
+/// degenerate damper model, for example) is an error naming the dampers.
+pub fn linearize(model: &Model) -> SimResult<Linear> {
     let lay = model.layout;
     let dofs = model.plant.dofs(&lay);
     let names: Vec<String> = dofs.iter().map(|d| d.0.clone()).collect();
@@ -135,8 +139,35 @@ pub fn linearize(model: &Model) -> Linear {
             a[(n + i, col)] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
-    Linear { names, pos, vel, a }
+    if a.iter().any(|x| !x.is_finite()) {
+        let dampers: Vec<String> = (0..2)
+            .filter(|&k| model.dampers[k].kind.model() != crate::sim::damper::DamperModel::None)
+            .map(|k| {
+                format!(
+                    "{} (model \"{}\")",
+                    crate::sim::plant::damper_table(&model.scenario, k),
+                    crate::sim::scenario::model_name(model.dampers[k].kind.model())
+                )
+            })
+            .collect();
+        return Err(SimError::Physics {
+            message: format!(
+                "the linearised model is not finite (NaN or infinite stiffness or damping): check the \
+                 parameters of {}; a Bouc-Wen damper needs gamma + beta > 0 and n >= 1 to have a \
+                 linear equivalent",
+                if dampers.is_empty() {
+                    "the arm and chassis".to_string()
+                } else {
+                    dampers.join(" and ")
+                }
+            ),
+        });
+    }
+    Ok(Linear { names, pos, vel, a })
 }
+
+/// Most QR iterations of the eigenvalue solver per eigenvalue.
+const MAX_SCHUR_ITERATIONS_PER_ROW: usize = 200;
 
 /// One mode of the linearised system.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -149,10 +180,19 @@ pub struct Mode {
     pub shape: Vec<f64>,
 }
 
-/// The oscillatory modes, sorted by frequency.
-pub fn modes(lin: &Linear) -> Vec<Mode> {
+/// The oscillatory modes, sorted by frequency; an eigenvalue solver that does not converge within
+/// its bound of iterations is an error.
+pub fn modes(lin: &Linear) -> SimResult<Vec<Mode>> {
     let n = lin.pos.len();
-    let eig = lin.a.complex_eigenvalues();
+    let eig = nalgebra::linalg::Schur::try_new(
+        lin.a.clone(),
+        f64::EPSILON,
+        MAX_SCHUR_ITERATIONS_PER_ROW * lin.a.nrows().max(1),
+    )
+    .ok_or_else(|| SimError::Physics {
+        message: "the eigenvalue solver did not converge on the linearised model".into(),
+    })?
+    .complex_eigenvalues();
     let mut out: Vec<Mode> = eig
         .iter()
         .filter(|l| l.im > 1e-6)
@@ -167,7 +207,7 @@ pub fn modes(lin: &Linear) -> Vec<Mode> {
         })
         .collect();
     out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    out
+    Ok(out)
 }
 
 /// The eigenvector of eigenvalue `l` by inverse iteration; its position part, normalised.

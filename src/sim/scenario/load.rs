@@ -66,6 +66,9 @@ fn parse_value(raw: &str) -> toml::Value {
     }
 }
 
+/// Most dot-separated parts of a key (the deepest is `quarter_car.damper.gap`).
+const MAX_KEY_PARTS: usize = 4;
+
 /// Applies one `a.b.c=value` override to a TOML table, creating tables on the way.
 fn apply_override(root: &mut toml::Table, given: &str) -> SimResult<()> {
     let err = |reason: &str| SimError::Override {
@@ -79,6 +82,11 @@ fn apply_override(root: &mut toml::Table, given: &str) -> SimResult<()> {
     let parts: Vec<&str> = key.split('.').map(str::trim).collect();
     if key.is_empty() || parts.iter().any(|p| p.is_empty()) {
         return Err(err("the key is empty or has an empty part"));
+    }
+    if parts.len() > MAX_KEY_PARTS {
+        return Err(err(&format!(
+            "a key has at most {MAX_KEY_PARTS} parts (e.g. quarter_car.damper.gap); see mrarm keys"
+        )));
     }
     let mut table = root;
     for part in &parts[..parts.len() - 1] {
