@@ -244,3 +244,25 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+    #[test]
+    fn the_checked_rig_never_reports_a_negative_energy_per_cycle(
+        model in 0usize..4,
+        amplitude in 1e-3f64..1.0,
+        frequency in 1.0f64..1000.0,
+        current in 0.0f64..2.0,
+    ) {
+        let m = [DamperModel::Viscous, DamperModel::Bingham, DamperModel::BoucWen, DamperModel::Maxwell][model];
+        let test = StrokeTest { amplitude, frequency, cycles: 2, current, points_per_cycle: 100 };
+        match mrarm::sim::stroke::checked_stroke_test(&damper(m, |_| {}), &test) {
+            Ok(p) => {
+                for c in p.chunks(100).zip(p.iter().skip(100).step_by(100)) {
+                    prop_assert!(c.1.work - c.0[0].work >= -1e-9 * (1.0 + c.0[0].work.abs()), "{m:?}");
+                }
+            }
+            Err(e) => prop_assert!(e.to_string().contains("unstable") || e.to_string().contains("rig steps"), "{e}"),
+        }
+    }
+}

@@ -7,7 +7,7 @@ use crate::sim::damper::{Damper, DamperKind};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::scenario::validate::validate_damper;
 use crate::sim::scenario::{DamperConfig, DamperModel};
-use crate::sim::stroke::{stroke_test, StrokePoint, StrokeTest};
+use crate::sim::stroke::{checked_stroke_test, StrokePoint, StrokeTest};
 use clap::Args;
 
 use std::path::PathBuf;
@@ -136,7 +136,7 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
                     "each 0 <= value <= 100 A",
                 ));
             }
-            let points = stroke_test(&damper, &StrokeTest { current: i, ..test });
+            let points = checked_stroke_test(&damper, &StrokeTest { current: i, ..test })?;
             table.extend(points.iter().map(|p| [i, p.t, p.x, p.v, p.f]));
             let fmax = points.iter().map(|p| p.f.abs()).fold(0.0, f64::max);
             rows.push((format!("{i} A"), num(fmax), "N peak".to_string()));
@@ -152,7 +152,7 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
             }
         };
     }
-    let points = stroke_test(&damper, &test);
+    let points = checked_stroke_test(&damper, &test)?;
     match &a.out {
         Some(path) => write_file(path, &loop_csv(&points)),
         None => {

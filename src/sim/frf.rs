@@ -220,12 +220,23 @@ pub fn nonlinear_frf(
     if !OUTPUTS.contains(&output) {
         return Err(SimError::invalid("--output", output, OUTPUTS.join(", ")));
     }
+    let run_length = |f: f64| (3.0f64).max(20.0 / f) + 10.0 / f;
+    // the runs' work up front: their simulated time over the model's step
+    let dt = Model::build(s, read)?.dt;
+    let total: f64 = fs.iter().map(|&f| run_length(f) / dt).sum();
+    crate::sim::budget::within(
+        "--fmin",
+        fs.iter().cloned().fold(f64::INFINITY, f64::min),
+        "integration steps over all stepped sines",
+        total,
+        crate::sim::budget::MAX_RIG_STEPS,
+        &format!("each frequency runs 20 periods to settle and 10 to measure at a step of {dt:.1e} s: raise --fmin or use fewer --points"),
+    )?;
     let mut out = vec![];
     for &f in fs {
         let w = std::f64::consts::TAU * f;
-        let cycles = 10.0;
         let settle = (3.0f64).max(20.0 / f);
-        let duration = settle + cycles / f;
+        let duration = run_length(f);
         let mut sc = s.clone();
         sc.sim.duration = duration;
         sc.sim.output_rate = (f * 200.0).clamp(200.0, 20_000.0);

@@ -1,7 +1,9 @@
 //! A damper on a test rig: a sinusoidal stroke `x = A sin(2 pi f t)` imposed on one damper
 //! (MODEL.md section 10, "Damper characterisation"; Spencer et al. 1997 test conditions).
 
+use crate::sim::budget;
 use crate::sim::damper::{Damper, DamperKind, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
+use crate::sim::error::{SimError, SimResult};
 use crate::sim::integrator::rk4_finish_with;
 
 /// Conditions of a stroke test.
@@ -48,6 +50,60 @@ pub fn rig_step(damper: &Damper, frequency: f64) -> f64 {
         dt = dt.min(1.0 / (m.series_stiffness / m.inner.viscous_coefficient(eta)));
     }
     dt
+}
+
+/// Runs the test like [`stroke_test`], but first checks its work against
+/// [`budget::MAX_RIG_STEPS`], and refines the step (up to 8 times smaller) until a passive
+/// damper absorbs energy over every cycle; an explicit integration that stays unstable is an
+/// error, never a negative energy per cycle.
+pub fn checked_stroke_test(damper: &Damper, test: &StrokeTest) -> SimResult<Vec<StrokePoint>> {
+    let out_dt = 1.0 / test.frequency / test.points_per_cycle as f64;
+    let substeps = (out_dt / rig_step(damper, test.frequency)).ceil().max(1.0);
+    let outputs = test.cycles as f64 * test.points_per_cycle as f64;
+    budget::within(
+        "--frequency",
+        test.frequency,
+        "rig steps",
+        outputs * substeps,
+        budget::MAX_RIG_STEPS,
+        "raise --frequency or lower --cycles",
+    )?;
+    let per = test.points_per_cycle as usize;
+    let (a, w, i) = (
+        test.amplitude,
+        std::f64::consts::TAU * test.frequency,
+        test.current,
+    );
+    let mut refine = 1.0;
+    loop {
+        let n = (substeps * refine) as usize;
+        let points = drive(
+            damper,
+            &|t| (a * (w * t).sin(), a * w * (w * t).cos(), i),
+            outputs as usize,
+            out_dt,
+            n,
+        );
+        let finite = points.iter().all(|p| p.f.is_finite() && p.work.is_finite());
+        let absorbs = points
+            .chunks(per)
+            .zip(points.iter().skip(per).step_by(per))
+            .all(|(c, end)| end.work - c[0].work >= -1e-9 * (1.0 + c[0].work.abs()));
+        if finite && absorbs {
+            return Ok(points);
+        }
+        if refine >= 8.0 || outputs * substeps * refine * 2.0 > budget::MAX_RIG_STEPS {
+            return Err(SimError::Physics {
+                message: format!(
+                    "the rig's explicit integration is unstable at {} m and {} Hz (a passive \
+                     damper returned energy over a cycle even at {n} steps per output): lower \
+                     --amplitude or --frequency",
+                    test.amplitude, test.frequency
+                ),
+            });
+        }
+        refine *= 2.0;
+    }
 }
 
 /// Runs the test and returns `cycles * points_per_cycle + 1` points.
