@@ -441,6 +441,7 @@ fn model_name(m: DamperModel) -> &'static str {
         DamperModel::Maxwell => "maxwell (MR)",
         DamperModel::Viscous => "viscous",
         DamperModel::None => "none",
+        DamperModel::RotaryShear => "rotary-shear (MR)",
     }
 }
 

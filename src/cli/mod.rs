@@ -1,6 +1,7 @@
 //! The `mrarm` command line: batch runs, damper characterisation, preset listing.
 
 mod damper;
+mod design;
 mod files;
 mod fluid;
 mod frf;
@@ -42,6 +43,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// The yield stress of an MR fluid against the field (paper Fig. 8).
     Fluid(fluid::FluidArgs),
+    /// Size an MR damper for force targets in a given space and write its [damperN] table.
+    Design(design::DesignArgs),
     /// Compare every control law with passive-off and passive-on on three bumps (Markdown).
     Laws(laws::LawsArgs),
 }
@@ -52,6 +55,11 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Simulate(a)) => simulate::run(&a),
         Some(Command::Damper(a)) => damper::run(&a),
         Some(Command::Presets) => presets::run(),
+        Some(Command::Design(a)) => match design::run(&a) {
+            Ok(true) => Ok(()),
+            Ok(false) => return 3,
+            Err(e) => Err(e),
+        },
         Some(Command::Laws(a)) => laws::run_laws(&a),
         Some(Command::Fluid(a)) => fluid::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),

@@ -21,6 +21,7 @@ pub mod chassis;
 pub mod control;
 pub mod coupled;
 pub mod damper;
+pub mod design;
 pub mod error;
 pub mod frf;
 pub mod identify;

@@ -144,6 +144,7 @@ impl Model {
             let (lever2, inertia_k) = match &self.quarter_car {
                 // a straight damper between the two masses: lever 1, the reduced mass
                 Some(q) => (1.0, q.m_s * q.m_u / (q.m_s + q.m_u)),
+                None if self.dampers[k].acts_on_joint() => (1.0, inertia[k]),
                 None => (self.mounts[k].at(0.0).lever.powi(2), inertia[k]),
             };
             let d = &self.dampers[k];
@@ -162,6 +163,14 @@ impl Model {
                     (
                         (plastic / b.smooth_velocity + b.viscous_coefficient(eta)) * lever2
                             / inertia[k],
+                        0.0,
+                    )
+                }
+                DamperKind::RotaryShear(r) => {
+                    let eta = r.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+                    let plastic = r.yield_torque(i_max) + r.friction_torque;
+                    (
+                        (plastic / r.smooth_rate + r.viscous_coefficient(eta)) * lever2 / inertia_k,
                         0.0,
                     )
                 }

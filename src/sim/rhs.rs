@@ -94,7 +94,11 @@ pub fn rhs(
     let q_sc = [q[0].sin_cos(), q[1].sin_cos()];
     let mut tau = [0.0; 2];
     for k in 0..2 {
-        let m = model.mounts[k].at_sin_cos(q_sc[k]);
+        let m = if model.dampers[k].acts_on_joint() {
+            crate::sim::damper::rotary_shear::joint_state(q[k])
+        } else {
+            model.mounts[k].at_sin_cos(q_sc[k])
+        };
         let rate = m.lever * dq[k];
         let o = lay.damper[k];
         let (s, ds) = (&y[o..o + DAMPER_SLOTS], &mut dy[o..o + DAMPER_SLOTS]);

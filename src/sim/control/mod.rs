@@ -199,7 +199,11 @@ pub fn damper_views(model: &Model, m: &Sensors, kp: f64, kd: f64) -> [DamperView
     let lower = [m.pitch_rate, m.pitch_rate + m.dq[0]];
     let mut views = [DamperView::default(); 2];
     for k in 0..2 {
-        let lever = model.mounts[k].at(m.q[k]).lever;
+        let lever = if model.dampers[k].acts_on_joint() {
+            1.0
+        } else {
+            model.mounts[k].at(m.q[k]).lever
+        };
         views[k] = DamperView {
             rate: lever * m.dq[k],
             lever,

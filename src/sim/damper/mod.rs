@@ -8,12 +8,14 @@ pub mod bingham;
 pub mod bouc_wen;
 pub mod fluid;
 pub mod maxwell;
+pub mod rotary_shear;
 pub mod thermal;
 
 use crate::sim::scenario::{DamperConfig, DamperModel};
 use bingham::Bingham;
 use bouc_wen::BoucWen;
 use maxwell::Maxwell;
+use rotary_shear::RotaryShear;
 use thermal::Thermal;
 
 /// Number of state slots of one damper: temperature [degC], absorbed energy [J], then up to three
@@ -38,6 +40,9 @@ pub enum DamperKind {
     BoucWen(BoucWen),
     /// The paper's Maxwell-type model around a Bingham inner damper.
     Maxwell(Maxwell),
+    /// Rotary MR damper in shear mode: its "force" is the joint torque [N m], its rate the
+    /// joint rate [rad/s] (see [`Damper::acts_on_joint`]).
+    RotaryShear(RotaryShear),
 }
 
 /// One damper: force law, heating and coil.
@@ -69,6 +74,9 @@ impl Damper {
             DamperModel::Bingham => DamperKind::Bingham(Bingham::from_config(d)),
             DamperModel::BoucWen => DamperKind::BoucWen(BoucWen::from_config(d)),
             DamperModel::Maxwell => DamperKind::Maxwell(Maxwell::from_config(d)),
+            DamperModel::RotaryShear => {
+                DamperKind::RotaryShear(RotaryShear::from_params(&d.rotary))
+            }
         };
         Damper {
             kind,
@@ -87,8 +95,17 @@ impl Damper {
     pub fn is_controllable(&self) -> bool {
         matches!(
             self.kind,
-            DamperKind::Bingham(_) | DamperKind::BoucWen(_) | DamperKind::Maxwell(_)
+            DamperKind::Bingham(_)
+                | DamperKind::BoucWen(_)
+                | DamperKind::Maxwell(_)
+                | DamperKind::RotaryShear(_)
         )
+    }
+
+    /// Whether the damper acts on its joint directly (torque against joint rate) instead of
+    /// through the linear mounting.
+    pub fn acts_on_joint(&self) -> bool {
+        matches!(self.kind, DamperKind::RotaryShear(_))
     }
 
     /// Initial slots: ambient temperature, no energy, field settled at the commanded current `i` [A].
@@ -96,7 +113,9 @@ impl Damper {
         let mut s = [0.0; DAMPER_SLOTS];
         s[SLOT_TEMPERATURE] = self.thermal.ambient;
         match &self.kind {
-            DamperKind::Bingham(_) | DamperKind::Maxwell(_) => s[2] = i,
+            DamperKind::Bingham(_) | DamperKind::Maxwell(_) | DamperKind::RotaryShear(_) => {
+                s[2] = i
+            }
             DamperKind::BoucWen(bw) => s[2] = bw.driver_gain * i,
             DamperKind::None | DamperKind::Viscous(_) => {}
         }
@@ -127,6 +146,13 @@ impl Damper {
                 ds[2] = di;
                 let eta = b.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
                 out.force = b.force(v, i, eta);
+                out.current = i;
+            }
+            DamperKind::RotaryShear(r) => {
+                let (i, di) = lagged_current(r.response_time, s[2], i_cmd);
+                ds[2] = di;
+                let eta = r.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
+                out.force = r.torque(v, i, eta);
                 out.current = i;
             }
             DamperKind::Maxwell(m) => {
@@ -188,6 +214,7 @@ impl Damper {
             DamperKind::Viscous(c) => c * f * v,
             DamperKind::Bingham(b) => b.force(v, i, b.fluid.viscosity_40 * f),
             DamperKind::Maxwell(m) => m.inner.force_exact(v, i, m.inner.fluid.viscosity_40 * f),
+            DamperKind::RotaryShear(r) => r.torque(v, i, r.fluid.viscosity_40 * f),
             DamperKind::BoucWen(bw) => {
                 let u = bw.driver_gain * i;
                 let z_max = (bw.a / (bw.gamma + bw.beta)).powf(1.0 / bw.n);

@@ -279,6 +279,9 @@ pub enum DamperModel {
     Viscous,
     /// No damper.
     None,
+    /// Rotary MR damper in shear mode on the joint itself (torque, no mounting lever); its
+    /// parameters are the `[damperN.rotary]` table.
+    RotaryShear,
 }
 
 /// `[damper1]`, `[damper2]`: mounting, model and the model's parameters. Keys of models other than
@@ -376,6 +379,10 @@ pub struct DamperConfig {
     pub heat_transfer: f64,
     /// Ambient and initial temperature [degC] (default 20, range [-60, 150]).
     pub ambient_temperature: f64,
+
+    // --- rotary-shear ---
+    /// `[damperN.rotary]`: parameters of the `rotary-shear` model (docs/design.md).
+    pub rotary: crate::sim::damper::rotary_shear::RotaryShearParams,
 }
 
 impl Default for DamperConfig {
@@ -421,6 +428,7 @@ impl Default for DamperConfig {
             heat_capacity: 150.0,
             heat_transfer: 0.5,
             ambient_temperature: 20.0,
+            rotary: Default::default(),
         }
     }
 }

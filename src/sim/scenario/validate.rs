@@ -265,6 +265,9 @@ pub fn validate_damper(p: &str, d: &DamperConfig) -> SimResult<()> {
     match d.model {
         DamperModel::None => {}
         DamperModel::Viscous => within(&k("damping"), d.damping, 0.0, 1e7, "N s/m")?,
+        DamperModel::RotaryShear => {
+            crate::sim::damper::rotary_shear::validate(&k("rotary"), &d.rotary)?
+        }
         DamperModel::Bingham | DamperModel::Maxwell => {
             validate_bingham(p, d)?;
             if d.model == DamperModel::Maxwell {
