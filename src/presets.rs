@@ -42,6 +42,10 @@ pub const PRESETS: &[Preset] = &[
         name: "rough-road",
         text: include_str!("../assets/presets/rough-road.toml"),
     },
+    Preset {
+        name: "designed-dampers",
+        text: include_str!("../assets/presets/designed-dampers.toml"),
+    },
 ];
 
 /// Data files that presets name, by file name.

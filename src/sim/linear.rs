@@ -28,6 +28,20 @@ pub fn equivalent_damping(d: &Damper, v: f64, i: f64) -> f64 {
     sum * std::f64::consts::TAU / n as f64 / (std::f64::consts::PI * v)
 }
 
+/// Equivalent viscous coefficient [N s/m] of a robot's damper at rod speed `v` [m/s]: a damper
+/// that acts on its joint directly (rotary shear) is linearised at the joint rate `v / lever`
+/// and referred to the mounting, so that the viscous damper that replaces it gives the same
+/// joint torque.
+fn joint_equivalent(cfg: &DamperConfig, v: f64, i: f64) -> f64 {
+    let d = Damper::from_config(cfg);
+    if d.acts_on_joint() {
+        let lever = crate::sim::mount::Mount::from_config(cfg).at(0.0).lever;
+        equivalent_damping(&d, v / lever.abs(), i) / (lever * lever)
+    } else {
+        equivalent_damping(&d, v, i)
+    }
+}
+
 fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
     DamperConfig {
         model: if c > 0.0 {
@@ -49,14 +63,8 @@ pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scen
     }
     let mut l = s.clone();
     let currents = [s.control.current1, s.control.current2];
-    l.damper1 = as_viscous(
-        &s.damper1,
-        equivalent_damping(&Damper::from_config(&s.damper1), v, currents[0]),
-    );
-    l.damper2 = as_viscous(
-        &s.damper2,
-        equivalent_damping(&Damper::from_config(&s.damper2), v, currents[1]),
-    );
+    l.damper1 = as_viscous(&s.damper1, joint_equivalent(&s.damper1, v, currents[0]));
+    l.damper2 = as_viscous(&s.damper2, joint_equivalent(&s.damper2, v, currents[1]));
     l.quarter_car.damper = as_viscous(
         &s.quarter_car.damper,
         equivalent_damping(&Damper::from_config(&s.quarter_car.damper), v, currents[0]),

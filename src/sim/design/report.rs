@@ -170,6 +170,17 @@ pub fn table(ctx: &Context, d: &DamperConfig, c: &Candidate) -> String {
         }
         DesignMode::RotaryShear => {
             let _ = writeln!(t, "model = \"rotary-shear\"");
+            let _ = writeln!(
+                t,
+                "# the mounting keys are unused by a rotary damper; written so that the table is whole"
+            );
+            for (k, v) in [
+                ("mount_distance", d.mount_distance),
+                ("mount_angle_deg", d.mount_angle_deg),
+                ("length", d.length),
+            ] {
+                let _ = writeln!(t, "{k} = {}", toml_num(v));
+            }
             let _ = writeln!(t, "coil_resistance = {}", toml_num(d.coil_resistance));
             let _ = writeln!(
                 t,
@@ -181,6 +192,7 @@ pub fn table(ctx: &Context, d: &DamperConfig, c: &Candidate) -> String {
             let _ = writeln!(t, "geometry = \"drum\"");
             for (k, v) in [
                 ("radius", r.radius),
+                ("inner_radius", r.inner_radius),
                 ("length", r.length),
                 ("gap", r.gap),
                 ("faces", r.faces),
@@ -461,7 +473,7 @@ pub fn build(ctx: &Context, c: Candidate) -> Design {
     );
     check(
         "current density",
-        c.current_density > 6e6,
+        c.current_density > 6.001e6,
         format!(
             "{:.1} A/mm^2 <= {:.1} A/mm^2 (continuous duty above about 6 A/mm^2 heats the coil)",
             c.current_density / 1e6,

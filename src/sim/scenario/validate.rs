@@ -422,5 +422,12 @@ fn validate_quarter_car(q: &QuarterCar) -> SimResult<()> {
     pos("quarter_car.unsprung_mass", q.unsprung_mass, 1e5, "kg")?;
     pos("quarter_car.stiffness", q.stiffness, 1e9, "N/m")?;
     pos("quarter_car.tyre_stiffness", q.tyre_stiffness, 1e10, "N/m")?;
+    if q.damper.model == DamperModel::RotaryShear {
+        return Err(SimError::invalid(
+            "quarter_car.damper.model",
+            "\"rotary-shear\"",
+            "a linear damper model (rotary-shear acts on a joint of the robot)",
+        ));
+    }
     validate_damper("quarter_car.damper", &q.damper)
 }
