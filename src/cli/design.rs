@@ -247,9 +247,7 @@ pub fn to_json(r: &crate::sim::design::DesignResult) -> String {
 
 /// Four significant digits, integers as integers.
 fn short(v: f64) -> String {
-    if v == v.round() && v.abs() < 1e6 {
-        format!("{v:.0}")
-    } else if v.abs() >= 1000.0 {
+    if (v == v.round() && v.abs() < 1e6) || v.abs() >= 1000.0 {
         format!("{v:.0}")
     } else if v.abs() >= 100.0 {
         format!("{v:.1}")
