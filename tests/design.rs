@@ -6,12 +6,14 @@
 mod common;
 
 use mrarm::presets;
-use mrarm::sim::damper::rotary_shear::{RotaryGeometry, RotaryShearParams};
-use mrarm::sim::damper::{Damper, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
+use mrarm::sim::damper::rotary_shear::{RotaryGeometry, RotaryShear};
+use mrarm::sim::damper::thermal::Thermal;
+use mrarm::sim::damper::{
+    Damper, DamperKind, DamperModel, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE,
+};
 use mrarm::sim::design::magnetic::{BhCurve, Circuit, MU0};
 use mrarm::sim::design::{design, Constraint, Design, DesignInputs, DesignMode};
 use mrarm::sim::rhs::{rhs, Probe};
-use mrarm::sim::scenario::{DamperConfig, DamperModel};
 use mrarm::sim::state::MAX_STATES;
 use mrarm::sim::stroke::{stroke_test, StrokeTest};
 use mrarm::sim::{Model, Scenario, SimError};
@@ -29,7 +31,7 @@ fn damper_from_table(d: &Design, n: u8) -> Damper {
     let s = Scenario::from_toml_str(&d.table, "designed table").expect("the table is a scenario");
     let cfg = if n == 1 { s.damper1 } else { s.damper2 };
     assert_eq!(cfg, d.config, "the TOML holds the design's table");
-    Damper::from_config(&cfg)
+    cfg.damper
 }
 
 /// Force on the rig at the peak speed `v` of a sinusoidal stroke of amplitude `a`, at current `i`:
@@ -109,7 +111,7 @@ fn designed_rotary_dampers_meet_their_targets_on_the_rig_within_2_percent() {
             ..DesignInputs::for_mode(DesignMode::RotaryShear)
         };
         let d = designed(&inputs);
-        assert_eq!(d.config.model, DamperModel::RotaryShear);
+        assert_eq!(d.config.damper.kind.model(), DamperModel::RotaryShear);
         let damper = damper_from_table(&d, 2);
         // a joint swing of 0.05 rad
         let t_on = rig_force(&damper, w, 0.05, inputs.i_max);
@@ -177,8 +179,7 @@ fn rotary_shear_torque_matches_hand_calculation() {
     // I = 1 A: H = 150 / (2 * 0.001) = 75 kA/m; tau_y = 47861.65 tanh(0.47475) = 21156.25 Pa
     // T_y = 2 pi R^2 L tau_y = 3.256752 N m; b = 2 pi R^3 L eta / h = 6.034371e-4 N m s/rad
     // omega = 2 rad/s: T = b omega + (T_y + 0.1 N m friction) tanh(400) = 3.357958 N m
-    let p = RotaryShearParams::default();
-    let r = mrarm::sim::damper::rotary_shear::RotaryShear::from_params(&p);
+    let r = RotaryShear::default();
     assert!((r.field(1.0) - 75e3).abs() < 1e-6);
     assert!((r.yield_torque(1.0) - 3.256752).abs() < 1e-5);
     assert!((r.viscous_coefficient(0.112) - 6.034371e-4).abs() < 1e-9);
@@ -190,20 +191,22 @@ fn rotary_shear_torque_matches_hand_calculation() {
     );
     // disc sheared on both faces between 15 and 35 mm:
     // T_y = 2 (2 pi / 3)(r_o^3 - r_i^3) tau_y = 3.500454; b = 2 (pi / 2)(r_o^4 - r_i^4) eta / h = 5.101946e-4
-    let disc = mrarm::sim::damper::rotary_shear::RotaryShear::from_params(&RotaryShearParams {
-        geometry: RotaryGeometry::Disc,
-        faces: 2.0,
-        ..p.clone()
-    });
+    let disc = RotaryShear {
+        shear_geometry: RotaryGeometry::Disc,
+        shear_faces: 2.0,
+        ..r.clone()
+    };
     assert!((disc.torque(2.0, 1.0, 0.112) - 3.601474).abs() < 1e-5);
 
     // the damper heats by the power it absorbs, T omega
-    let d = Damper::from_config(&DamperConfig {
-        model: DamperModel::RotaryShear,
-        ambient_temperature: 40.0,
-        reference_temperature: 40.0,
-        ..DamperConfig::default()
-    });
+    let d = Damper {
+        kind: DamperKind::RotaryShear(RotaryShear::default()),
+        thermal: Thermal {
+            ambient: 40.0,
+            reference: 40.0,
+            ..Thermal::default()
+        },
+    };
     let s = d.initial_slots(1.0);
     let mut ds = [0.0; DAMPER_SLOTS];
     let out = d.eval(0.0, 2.0, 1.0, &s, &mut ds);
@@ -229,8 +232,7 @@ fn the_rotary_damper_acts_on_the_joint_without_the_mount_lever() {
     // the damper sees the joint rate itself and gives the hand-calculated torque (at 20 degC)
     assert_eq!(p1.damper_rate[0], 2.0);
     let eta = 0.112 * (0.025f64 * 20.0).exp();
-    let r =
-        mrarm::sim::damper::rotary_shear::RotaryShear::from_params(&RotaryShearParams::default());
+    let r = RotaryShear::default();
     let torque = r.torque(2.0, 1.0, eta);
     assert!((p1.damper[0].force - torque).abs() < 1e-9);
     // M (ddq_with - ddq_without) = (-T, 0): the torque enters joint A directly
@@ -495,16 +497,16 @@ fn the_command_line_gives_the_cores_design() {
 fn bad_rotary_tables_are_refused_with_the_key() {
     for (text, key) in [
         (
-            "[damper1]\nmodel = \"rotary-shear\"\n[damper1.rotary]\ngap = 0.0\n",
-            "damper1.rotary.gap",
+            "[damper1]\nmodel = \"rotary-shear\"\nshear_gap = 0.0\n",
+            "damper1.shear_gap",
         ),
         (
-            "[damper2]\nmodel = \"rotary-shear\"\n[damper2.rotary]\ngeometry = \"disc\"\ninner_radius = 0.05\n",
-            "damper2.rotary.inner_radius",
+            "[damper2]\nmodel = \"rotary-shear\"\nshear_geometry = \"disc\"\nshear_inner_radius = 0.05\n",
+            "damper2.shear_inner_radius",
         ),
         (
-            "[damper1]\nmodel = \"rotary-shear\"\n[damper1.rotary]\nfluid = \"honey\"\n",
-            "damper1.rotary.fluid",
+            "[damper1]\nmodel = \"rotary-shear\"\nshear_turns = 0.5\n",
+            "damper1.shear_turns",
         ),
         (
             "model = \"quarter-car\"\n[quarter_car.damper]\nmodel = \"rotary-shear\"\n",
@@ -518,7 +520,7 @@ fn bad_rotary_tables_are_refused_with_the_key() {
     }
     // unknown keys in the rotary table are parse errors that name them
     let e = Scenario::from_toml_str(
-        "[damper1]\nmodel = \"rotary-shear\"\n[damper1.rotary]\nradius_mm = 3\n",
+        "[damper1]\nmodel = \"rotary-shear\"\nradius_mm = 3\n",
         "test",
     )
     .unwrap_err();

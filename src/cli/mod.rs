@@ -1,11 +1,13 @@
 //! The `mrarm` command line: batch runs, damper characterisation, preset listing.
 
+mod choice;
 mod damper;
 mod design;
 mod files;
 mod fluid;
 mod frf;
 mod identify;
+mod keys;
 mod laws;
 mod modes;
 mod presets;
@@ -33,6 +35,8 @@ pub enum Command {
     Damper(damper::DamperArgs),
     /// List the presets.
     Presets,
+    /// Every scenario key with its unit, default, range and meaning (also as JSON or Markdown).
+    Keys(keys::KeysArgs),
     /// Natural frequencies, damping ratios and mode shapes of the linearised system.
     Modes(modes::ModesArgs),
     /// Transmissibility from z_A, theta or the road to an output (linear, or stepped sines).
@@ -60,6 +64,7 @@ pub fn main_with(cli: Cli) -> i32 {
             Ok(false) => return 3,
             Err(e) => Err(e),
         },
+        Some(Command::Keys(a)) => keys::run(&a),
         Some(Command::Laws(a)) => laws::run_laws(&a),
         Some(Command::Fluid(a)) => fluid::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),

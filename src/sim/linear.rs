@@ -6,11 +6,12 @@
 //! characteristic at ambient temperature); then the right-hand side is differentiated by central
 //! differences around the equilibrium: `x'' = K x + C x' (+ inputs)`, `A = [[0, I], [K, C]]`.
 
-use crate::sim::damper::Damper;
+use crate::sim::damper::thermal::Thermal;
+use crate::sim::damper::{Damper, DamperKind, Viscous};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::model::Model;
 use crate::sim::rhs::{rhs, Probe};
-use crate::sim::scenario::{DamperConfig, DamperModel, ProfileKind, Scenario};
+use crate::sim::scenario::{DamperConfig, ProfileKind, Scenario};
 use crate::sim::state::MAX_STATES;
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -33,25 +34,31 @@ pub fn equivalent_damping(d: &Damper, v: f64, i: f64) -> f64 {
 /// and referred to the mounting, so that the viscous damper that replaces it gives the same
 /// joint torque.
 fn joint_equivalent(cfg: &DamperConfig, v: f64, i: f64) -> f64 {
-    let d = Damper::from_config(cfg);
-    if d.acts_on_joint() {
-        let lever = crate::sim::mount::Mount::from_config(cfg).at(0.0).lever;
-        equivalent_damping(&d, v / lever.abs(), i) / (lever * lever)
+    if cfg.damper.acts_on_joint() {
+        let lever = crate::sim::mount::Mount::from_config(&cfg.mount)
+            .at(0.0)
+            .lever;
+        equivalent_damping(&cfg.damper, v / lever.abs(), i) / (lever * lever)
     } else {
-        equivalent_damping(&d, v, i)
+        equivalent_damping(&cfg.damper, v, i)
     }
 }
 
 fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
+    let kind = if c > 0.0 {
+        DamperKind::Viscous(Viscous { damping: c })
+    } else {
+        DamperKind::None
+    };
     DamperConfig {
-        model: if c > 0.0 {
-            DamperModel::Viscous
-        } else {
-            DamperModel::None
+        mount: cfg.mount.clone(),
+        damper: Damper {
+            kind,
+            thermal: Thermal {
+                viscosity_coefficient: 0.0,
+                ..cfg.damper.thermal.clone()
+            },
         },
-        damping: c,
-        viscosity_temperature_coefficient: 0.0,
-        ..cfg.clone()
     }
 }
 
@@ -67,7 +74,7 @@ pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scen
     l.damper2 = as_viscous(&s.damper2, joint_equivalent(&s.damper2, v, currents[1]));
     l.quarter_car.damper = as_viscous(
         &s.quarter_car.damper,
-        equivalent_damping(&Damper::from_config(&s.quarter_car.damper), v, currents[0]),
+        equivalent_damping(&s.quarter_car.damper.damper, v, currents[0]),
     );
     l.terrain.profile = ProfileKind::Flat;
     l.chassis.motion = fixed_hull.then(|| FIXED.to_string());
@@ -111,29 +118,10 @@ pub struct Linear {
 /// Linearises a model at its initial (equilibrium) state.
 pub fn linearize(model: &Model) -> Linear {
     let lay = model.layout;
-    let mut names = vec![];
-    let mut pos = vec![];
-    let mut vel = vec![];
-    if model.quarter_car.is_some() {
-        names = vec!["z_s".into(), "z_u".into()];
-        pos = vec![lay.arm, lay.arm + 1];
-        vel = vec![lay.arm + 2, lay.arm + 3];
-    } else {
-        if lay.wheels > 0 {
-            names.push("z".into());
-            names.push("theta".into());
-            pos.extend([lay.hull, lay.hull + 1]);
-            vel.extend([lay.hull_rate, lay.hull_rate + 1]);
-            for i in 0..lay.wheels {
-                names.push(format!("z_w{}", i + 1));
-                pos.push(lay.wheel + i);
-                vel.push(lay.wheel_rate + i);
-            }
-        }
-        names.extend(["q1".to_string(), "q2".to_string()]);
-        pos.extend([lay.arm, lay.arm + 1]);
-        vel.extend([lay.arm + 2, lay.arm + 3]);
-    }
+    let dofs = model.plant.dofs(&lay);
+    let names: Vec<String> = dofs.iter().map(|d| d.0.clone()).collect();
+    let pos: Vec<usize> = dofs.iter().map(|d| d.1).collect();
+    let vel: Vec<usize> = dofs.iter().map(|d| d.2).collect();
     let n = pos.len();
     let x0 = model.initial_state();
     let acc = |y: &[f64; MAX_STATES]| {

@@ -4,9 +4,11 @@
 use super::inputs::DesignMode;
 use super::sizing::{Candidate, Context, SMOOTH};
 use super::Design;
-use crate::sim::damper::rotary_shear::{RotaryGeometry, RotaryShearParams};
+use crate::sim::damper::bingham::Bingham;
+use crate::sim::damper::rotary_shear::{RotaryGeometry, RotaryShear};
+use crate::sim::damper::thermal::Thermal;
 use crate::sim::damper::{Damper, DamperKind};
-use crate::sim::scenario::{DamperConfig, DamperModel};
+use crate::sim::scenario::DamperConfig;
 use serde::Serialize;
 use std::fmt::Write as _;
 
@@ -82,42 +84,44 @@ pub fn config(ctx: &Context, c: &Candidate) -> DamperConfig {
     let response_time = round_sig(c.time_constant(), 4).min(0.040);
     let coil_resistance = round_sig(c.resistance, 4);
     let clean = |x: f64| round_sig(x, 6);
-    match inp.mode {
-        DesignMode::Valve => DamperConfig {
-            model: DamperModel::Bingham,
+    let kind = match inp.mode {
+        DesignMode::Valve => DamperKind::Bingham(Bingham {
             piston_radius: clean(c.radius),
             rod_radius: clean(c.rod_radius),
             gap: clean(c.gap),
             pole_length: clean(c.pole_length),
             turns: clean(c.effective_turns),
             field_max,
-            fluid: ctx.fluid.name.to_string(),
+            fluid: ctx.fluid.clone(),
             response_time,
             seal_friction: inp.seal_friction,
             smooth_velocity: SMOOTH[0],
             coil_resistance,
-            ambient_temperature: inp.temperature,
-            ..base
-        },
-        DesignMode::RotaryShear => DamperConfig {
-            model: DamperModel::RotaryShear,
+        }),
+        DesignMode::RotaryShear => DamperKind::RotaryShear(RotaryShear {
+            shear_geometry: RotaryGeometry::Drum,
+            shear_radius: clean(c.radius),
+            shear_inner_radius: 0.0,
+            shear_length: clean(c.pole_length),
+            shear_gap: clean(c.gap),
+            shear_faces: 1.0,
+            shear_turns: clean(c.effective_turns),
+            shear_field_max: field_max,
+            shear_fluid: ctx.fluid.clone(),
+            shear_response_time: response_time,
+            friction_torque: inp.seal_friction,
+            smooth_rate: SMOOTH[1],
             coil_resistance,
-            ambient_temperature: inp.temperature,
-            rotary: RotaryShearParams {
-                geometry: RotaryGeometry::Drum,
-                radius: clean(c.radius),
-                inner_radius: 0.0,
-                length: clean(c.pole_length),
-                gap: clean(c.gap),
-                faces: 1.0,
-                turns: clean(c.effective_turns),
-                field_max,
-                fluid: ctx.fluid.name.to_string(),
-                response_time,
-                friction_torque: inp.seal_friction,
-                smooth_rate: SMOOTH[1],
+        }),
+    };
+    DamperConfig {
+        mount: base.mount,
+        damper: Damper {
+            kind,
+            thermal: Thermal {
+                ambient: inp.temperature,
+                ..base.damper.thermal
             },
-            ..base
         },
     }
 }
@@ -135,100 +139,33 @@ pub fn table(ctx: &Context, d: &DamperConfig, c: &Candidate) -> String {
     );
     let _ = writeln!(
         t,
-        "# Coil: {} turns of {:.3} mm copper wire; `turns` below is the effective number of the \
-         model's H = N I / (2 h) (the steel takes the rest of the ampere-turns).",
+        "# Coil: {} turns of {:.3} mm copper wire; the table's turns are the effective number of \
+         the model's H = N I / (2 h) (the steel takes the rest of the ampere-turns).",
         c.coil_turns,
         c.wire_diameter * 1e3
     );
+    if inp.mode == DesignMode::RotaryShear {
+        let _ = writeln!(
+            t,
+            "# A rotary damper acts on the joint itself: the mounting keys are unused."
+        );
+    }
+    // the model first, then the other keys in the order the table writer gives them
+    let mut keys = d.to_table();
+    let model = keys.remove("model");
     let _ = writeln!(t, "[damper{}]", inp.damper);
-    match inp.mode {
-        DesignMode::Valve => {
-            let _ = writeln!(t, "model = \"bingham\"");
-            for (k, v) in [
-                ("mount_distance", d.mount_distance),
-                ("mount_angle_deg", d.mount_angle_deg),
-                ("length", d.length),
-                ("piston_radius", d.piston_radius),
-                ("rod_radius", d.rod_radius),
-                ("gap", d.gap),
-                ("pole_length", d.pole_length),
-                ("turns", d.turns),
-                ("field_max", d.field_max),
-            ] {
-                let _ = writeln!(t, "{k} = {}", toml_num(v));
-            }
-            let _ = writeln!(t, "fluid = \"{}\"", d.fluid);
-            for (k, v) in [
-                ("response_time", d.response_time),
-                ("seal_friction", d.seal_friction),
-                ("smooth_velocity", d.smooth_velocity),
-                ("coil_resistance", d.coil_resistance),
-                ("ambient_temperature", d.ambient_temperature),
-            ] {
-                let _ = writeln!(t, "{k} = {}", toml_num(v));
-            }
-        }
-        DesignMode::RotaryShear => {
-            let _ = writeln!(t, "model = \"rotary-shear\"");
-            let _ = writeln!(
-                t,
-                "# the mounting keys are unused by a rotary damper; written so that the table is whole"
-            );
-            for (k, v) in [
-                ("mount_distance", d.mount_distance),
-                ("mount_angle_deg", d.mount_angle_deg),
-                ("length", d.length),
-            ] {
-                let _ = writeln!(t, "{k} = {}", toml_num(v));
-            }
-            let _ = writeln!(t, "coil_resistance = {}", toml_num(d.coil_resistance));
-            let _ = writeln!(
-                t,
-                "ambient_temperature = {}",
-                toml_num(d.ambient_temperature)
-            );
-            let _ = writeln!(t, "\n[damper{}.rotary]", inp.damper);
-            let r = &d.rotary;
-            let _ = writeln!(t, "geometry = \"drum\"");
-            for (k, v) in [
-                ("radius", r.radius),
-                ("inner_radius", r.inner_radius),
-                ("length", r.length),
-                ("gap", r.gap),
-                ("faces", r.faces),
-                ("turns", r.turns),
-                ("field_max", r.field_max),
-            ] {
-                let _ = writeln!(t, "{k} = {}", toml_num(v));
-            }
-            let _ = writeln!(t, "fluid = \"{}\"", r.fluid);
-            for (k, v) in [
-                ("response_time", r.response_time),
-                ("friction_torque", r.friction_torque),
-                ("smooth_rate", r.smooth_rate),
-            ] {
-                let _ = writeln!(t, "{k} = {}", toml_num(v));
-            }
-        }
+    if let Some(m) = model {
+        let _ = writeln!(t, "model = {m}");
     }
+    t.push_str(&toml::to_string(&keys).unwrap_or_default());
     t
-}
-
-/// A float as TOML writes it (always with a decimal point or exponent).
-fn toml_num(v: f64) -> String {
-    let s = format!("{v}");
-    if s.contains(['.', 'e', 'E']) || s.contains("inf") || s.contains("NaN") {
-        s
-    } else {
-        format!("{s}.0")
-    }
 }
 
 /// Builds the design from the chosen candidate.
 pub fn build(ctx: &Context, c: Candidate) -> Design {
     let inp = ctx.inputs;
     let cfg = config(ctx, &c);
-    let damper = Damper::from_config(&cfg);
+    let damper = cfg.damper.clone();
     let (v, t) = (inp.design_speed, inp.temperature);
     let on = damper.steady_force(v, inp.i_max, t);
     let v_off = inp.off_speed.unwrap_or(v);
@@ -379,8 +316,8 @@ pub fn build(ctx: &Context, c: Candidate) -> Design {
     let regime = match &damper.kind {
         DamperKind::Bingham(b) => {
             let eta = b.fluid.viscosity_40 * damper.thermal.viscosity_factor(t);
-            let q = b.area * v;
-            let dp_eta = b.viscous_coefficient(eta) * v / b.area;
+            let q = b.area() * v;
+            let dp_eta = b.viscous_coefficient(eta) * v / b.area();
             let c_coef = b.yang_coefficient(q, eta, tau_y);
             let dp_tau = c_coef * tau_y * b.pole_length / b.gap;
             outputs.push(Output {
@@ -526,8 +463,8 @@ pub fn build(ctx: &Context, c: Candidate) -> Design {
 }
 
 fn cfg_turns(d: &DamperConfig) -> f64 {
-    match d.model {
-        DamperModel::RotaryShear => d.rotary.turns,
-        _ => d.turns,
+    match &d.damper.kind {
+        DamperKind::RotaryShear(r) => r.shear_turns,
+        k => k.bingham().map_or(0.0, |b| b.turns),
     }
 }

@@ -11,7 +11,7 @@ use super::magnetic::{BhCurve, Circuit, CircuitState};
 use crate::sim::damper::bingham::Bingham;
 use crate::sim::damper::fluid::Fluid;
 use crate::sim::damper::rotary_shear::RotaryShear;
-use crate::sim::scenario::DamperConfig;
+use crate::sim::damper::thermal::Thermal;
 use std::f64::consts::PI;
 
 /// Resistivity of copper at 20 degC [ohm m] and its temperature coefficient [1/K].
@@ -176,11 +176,7 @@ impl<'a> Context<'a> {
     /// From validated inputs.
     pub fn new(inputs: &'a DesignInputs) -> Context<'a> {
         let fluid = Fluid::by_name(&inputs.fluid).expect("validated fluid");
-        let d = DamperConfig::default();
-        let eta = fluid.viscosity_40
-            * (-d.viscosity_temperature_coefficient
-                * (inputs.temperature - d.reference_temperature))
-                .exp();
+        let eta = fluid.viscosity_40 * Thermal::default().viscosity_factor(inputs.temperature);
         Context {
             inputs,
             eta,
@@ -215,7 +211,7 @@ impl<'a> Context<'a> {
                 let rs = self.rotary(r, h, 1.0, 1.0);
                 (
                     rs.viscous_coefficient(self.eta) * v,
-                    rs.yield_arm * tau * (v / self.smooth()).tanh(),
+                    rs.yield_arm() * tau * (v / self.smooth()).tanh(),
                 )
             }
         }
@@ -224,8 +220,8 @@ impl<'a> Context<'a> {
     /// A valve-mode damper of this geometry (the simulator's struct).
     pub fn bingham(&self, r: f64, rod: f64, h: f64, poles: f64, turns: f64) -> Bingham {
         Bingham {
-            area: PI * (r * r - rod * rod),
-            width: PI * (2.0 * r + h),
+            piston_radius: r,
+            rod_radius: rod,
             gap: h,
             pole_length: poles,
             turns,
@@ -234,21 +230,26 @@ impl<'a> Context<'a> {
             seal_friction: self.inputs.seal_friction,
             smooth_velocity: SMOOTH[0],
             response_time: 0.0,
+            coil_resistance: 1.0,
         }
     }
 
     /// A rotary drum damper of this geometry (the simulator's struct).
     pub fn rotary(&self, r: f64, h: f64, length: f64, turns: f64) -> RotaryShear {
         RotaryShear {
-            yield_arm: 2.0 * PI * r * r * length,
-            viscous_arm: 2.0 * PI * r.powi(3) * length / h,
-            gap: h,
-            turns,
-            field_max: 3.0e5_f64.max(self.inputs.field_limit * 1.5),
-            fluid: self.fluid.clone(),
+            shear_geometry: crate::sim::damper::rotary_shear::RotaryGeometry::Drum,
+            shear_radius: r,
+            shear_inner_radius: 0.0,
+            shear_length: length,
+            shear_gap: h,
+            shear_faces: 1.0,
+            shear_turns: turns,
+            shear_field_max: 3.0e5_f64.max(self.inputs.field_limit * 1.5),
+            shear_fluid: self.fluid.clone(),
+            shear_response_time: 0.0,
             friction_torque: self.inputs.seal_friction,
             smooth_rate: SMOOTH[1],
-            response_time: 0.0,
+            coil_resistance: 1.0,
         }
     }
 
