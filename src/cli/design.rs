@@ -11,19 +11,18 @@ use std::path::PathBuf;
 #[derive(Args, Debug)]
 #[command(
     allow_negative_numbers = true,
-    about = "Size an MR damper (valve mode, or rotary shear mode on the joint) for force targets \
-             in a given space; print the design and its checks, write a [damperN] table",
-    long_about = "Size an MR damper for the forces the arm needs, the paper's method (eq. 17-19, \
-                  Fig. 8). Valve mode (a linear `bingham` damper): the force at the design rod \
-                  speed must reach --on-force at --i-max and stay below --off-force at 0 A. \
-                  Rotary shear mode (`--mode rotary-shear`, a drum on the joint): the same in \
-                  N m at a joint rate in rad/s. The designer chooses piston (or drum) radius, \
+    after_help = "Valve mode (a linear `bingham` damper, paper eq. 17-19): the force at the design \
+                  rod speed must reach --on-force at --i-max and stay below --off-force at 0 A. \
+                  Rotary shear mode (--mode rotary-shear, a drum on the joint): the same in N m \
+                  at a joint rate in rad/s. The designer chooses the piston (or drum) radius, \
                   gap, pole length and coil so that the damper fits --outer-diameter and \
                   --length, the gap field stays below --field-limit, the steel below \
                   --steel-flux-max and the coil's L/R below --response-max; it prints the \
-                  outputs and checks and writes the [damperN] table with --out. Where no damper \
-                  fits, it names the binding constraint and by how much, and exits with status 3.\n\n\
-                  Example: mrarm design --on-force 200 --off-force 25 --out damper1.toml"
+                  outputs and the checks (pass or WARN) and the [damperN] table (or writes it \
+                  with --out). Where no damper fits, it names the binding constraint and by how \
+                  much, and exits with status 3. Method: docs/design.md.\n\n\
+                  Examples:\n  mrarm design\n  mrarm design --on-force 200 --off-force 25 --out damper1.toml\n  \
+                  mrarm design --mode rotary-shear --damper 2 --on-force 8 --json"
 )]
 pub struct DesignArgs {
     /// "valve" (linear damper, default) or "rotary-shear" (drum on the joint).
@@ -136,7 +135,7 @@ fn as_flag(e: SimError) -> SimError {
             key,
             value,
             allowed,
-        } => {
+        } if key.starts_with("design.") => {
             let name = key.trim_start_matches("design.");
             let flag = match name {
                 "design_speed" => "speed".to_string(),
