@@ -30,6 +30,21 @@ pub fn equivalent_damping(d: &Damper, v: f64, i: f64) -> f64 {
     sum * std::f64::consts::TAU / n as f64 / (std::f64::consts::PI * v)
 }
 
+/// Equivalent viscous coefficient [N s/m] of a robot's damper at rod speed `v` [m/s]: a damper
+/// that acts on its joint directly (rotary shear) is linearised at the joint rate `v / lever`
+/// and referred to the mounting, so that the viscous damper that replaces it gives the same
+/// joint torque.
+fn joint_equivalent(cfg: &DamperConfig, v: f64, i: f64) -> f64 {
+    if cfg.damper.acts_on_joint() {
+        let lever = crate::sim::mount::Mount::from_config(&cfg.mount)
+            .at(0.0)
+            .lever;
+        equivalent_damping(&cfg.damper, v / lever.abs(), i) / (lever * lever)
+    } else {
+        equivalent_damping(&cfg.damper, v, i)
+    }
+}
+
 fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
     let kind = if c > 0.0 {
         DamperKind::Viscous(Viscous { damping: c })
@@ -57,8 +72,18 @@ pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scen
     let mut l = s.clone();
     let currents = [s.control.current1, s.control.current2, s.control.current1];
     let tables = [&mut l.damper1, &mut l.damper2, &mut l.quarter_car.damper];
-    for ((table, name), i) in tables.into_iter().zip(DAMPER_TABLES).zip(currents) {
-        let c = equivalent_damping(&table.damper, v, i);
+    for (t, ((table, name), i)) in tables
+        .into_iter()
+        .zip(DAMPER_TABLES)
+        .zip(currents)
+        .enumerate()
+    {
+        // the arm's dampers are referred to their joints (a rotary damper acts there directly)
+        let c = if t < 2 {
+            joint_equivalent(table, v, i)
+        } else {
+            equivalent_damping(&table.damper, v, i)
+        };
         if !c.is_finite() {
             return Err(SimError::Physics {
                 message: format!(

@@ -163,6 +163,15 @@ impl Model {
                     0.0,
                 )
             }
+            DamperKind::RotaryShear(r) => {
+                let eta =
+                    r.shear_fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+                let plastic = r.yield_torque(i_max) + r.friction_torque;
+                (
+                    (plastic / r.smooth_rate + r.viscous_coefficient(eta)) * lever2 / inertia_k,
+                    0.0,
+                )
+            }
             DamperKind::Maxwell(mx) => {
                 let eta = mx.inner.fluid.viscosity_40
                     * d.thermal.viscosity_factor(d.thermal.ambient)
@@ -189,6 +198,7 @@ impl Model {
             if n > best.0 {
                 let key = match &self.dampers[k].kind {
                     DamperKind::Bingham(_) => "smooth_velocity",
+                    DamperKind::RotaryShear(_) => "shear_smooth_rate",
                     DamperKind::Maxwell(_) => "series_stiffness",
                     DamperKind::Viscous(_) => "damping",
                     _ => "model",

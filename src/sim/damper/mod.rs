@@ -8,11 +8,13 @@ pub mod bingham;
 pub mod bouc_wen;
 pub mod fluid;
 pub mod maxwell;
+pub mod rotary_shear;
 pub mod thermal;
 
 use bingham::Bingham;
 use bouc_wen::BoucWen;
 use maxwell::Maxwell;
+use rotary_shear::RotaryShear;
 use serde::{Deserialize, Serialize};
 use thermal::Thermal;
 
@@ -52,6 +54,9 @@ pub enum DamperKind {
     BoucWen(BoucWen),
     /// The paper's Maxwell-type model around a Bingham inner damper.
     Maxwell(Maxwell),
+    /// Rotary MR damper in shear mode on the joint: its "force" is the joint torque [N m], its
+    /// rate the joint rate [rad/s] (see [`Damper::acts_on_joint`]).
+    RotaryShear(RotaryShear),
 }
 
 /// The name of a damper model in scenario files (`[damperN] model`), without its parameters.
@@ -69,16 +74,19 @@ pub enum DamperModel {
     Viscous,
     /// No damper.
     None,
+    /// Rotary MR damper in shear mode on the joint itself (torque, no mounting lever).
+    RotaryShear,
 }
 
 impl DamperModel {
     /// Every model, in the order the docs and the app list them.
-    pub const ALL: [DamperModel; 5] = [
+    pub const ALL: [DamperModel; 6] = [
         DamperModel::Bingham,
         DamperModel::BoucWen,
         DamperModel::Maxwell,
         DamperModel::Viscous,
         DamperModel::None,
+        DamperModel::RotaryShear,
     ];
 }
 
@@ -91,6 +99,7 @@ impl DamperKind {
             DamperKind::Bingham(_) => DamperModel::Bingham,
             DamperKind::BoucWen(_) => DamperModel::BoucWen,
             DamperKind::Maxwell(_) => DamperModel::Maxwell,
+            DamperKind::RotaryShear(_) => DamperModel::RotaryShear,
         }
     }
 
@@ -102,6 +111,7 @@ impl DamperKind {
             DamperModel::Bingham => DamperKind::Bingham(Bingham::default()),
             DamperModel::BoucWen => DamperKind::BoucWen(BoucWen::default()),
             DamperModel::Maxwell => DamperKind::Maxwell(Maxwell::default()),
+            DamperModel::RotaryShear => DamperKind::RotaryShear(RotaryShear::default()),
         }
     }
 
@@ -167,6 +177,7 @@ impl Damper {
             DamperKind::Bingham(b) => b.coil_resistance,
             DamperKind::Maxwell(m) => m.inner.coil_resistance,
             DamperKind::BoucWen(bw) => bw.coil_resistance,
+            DamperKind::RotaryShear(r) => r.coil_resistance,
             DamperKind::None | DamperKind::Viscous(_) => 0.0,
         }
     }
@@ -175,8 +186,17 @@ impl Damper {
     pub fn is_controllable(&self) -> bool {
         matches!(
             self.kind,
-            DamperKind::Bingham(_) | DamperKind::BoucWen(_) | DamperKind::Maxwell(_)
+            DamperKind::Bingham(_)
+                | DamperKind::BoucWen(_)
+                | DamperKind::Maxwell(_)
+                | DamperKind::RotaryShear(_)
         )
+    }
+
+    /// Whether the damper acts on its joint directly (torque against joint rate) instead of
+    /// through the linear mounting.
+    pub fn acts_on_joint(&self) -> bool {
+        matches!(self.kind, DamperKind::RotaryShear(_))
     }
 
     /// Initial slots: ambient temperature, no energy, field settled at the commanded current `i` [A].
@@ -184,7 +204,9 @@ impl Damper {
         let mut s = [0.0; DAMPER_SLOTS];
         s[SLOT_TEMPERATURE] = self.thermal.ambient;
         match &self.kind {
-            DamperKind::Bingham(_) | DamperKind::Maxwell(_) => s[2] = i,
+            DamperKind::Bingham(_) | DamperKind::Maxwell(_) | DamperKind::RotaryShear(_) => {
+                s[2] = i
+            }
             DamperKind::BoucWen(bw) => s[2] = bw.driver_gain * i,
             DamperKind::None | DamperKind::Viscous(_) => {}
         }
@@ -217,6 +239,13 @@ impl Damper {
                 ds[2] = di;
                 let eta = b.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
                 out.force = b.force(v, i, eta);
+                out.current = i;
+            }
+            DamperKind::RotaryShear(r) => {
+                let (i, di) = lagged_current(r.shear_response_time, s[2], i_cmd);
+                ds[2] = di;
+                let eta = r.shear_fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
+                out.force = r.torque(v, i, eta);
                 out.current = i;
             }
             DamperKind::Maxwell(m) => {
@@ -278,6 +307,7 @@ impl Damper {
             DamperKind::Viscous(c) => c.damping * f * v,
             DamperKind::Bingham(b) => b.force(v, i, b.fluid.viscosity_40 * f),
             DamperKind::Maxwell(m) => m.inner.force_exact(v, i, m.inner.fluid.viscosity_40 * f),
+            DamperKind::RotaryShear(r) => r.torque(v, i, r.shear_fluid.viscosity_40 * f),
             DamperKind::BoucWen(bw) => {
                 let u = bw.driver_gain * i;
                 let z_max = (bw.a / (bw.gamma + bw.beta)).powf(1.0 / bw.n);

@@ -69,7 +69,11 @@ pub fn rhs(
     let q_sc = [q[0].sin_cos(), q[1].sin_cos()];
     let mut tau = [0.0; 2];
     for k in 0..2 {
-        let m = model.mounts[k].at_sin_cos(q_sc[k]);
+        let m = if model.dampers[k].acts_on_joint() {
+            crate::sim::damper::rotary_shear::joint_state(q[k])
+        } else {
+            model.mounts[k].at_sin_cos(q_sc[k])
+        };
         let rate = m.lever * dq[k];
         let o = lay.damper[k];
         let (s, ds) = (&y[o..o + DAMPER_SLOTS], &mut dy[o..o + DAMPER_SLOTS]);
@@ -168,6 +172,9 @@ pub fn fastest_rates(model: &Model) -> (f64, f64) {
 pub fn damper_inertia(model: &Model, k: usize) -> (f64, f64) {
     let m = model.arm.mass_matrix(0.0);
     let inertia = [m[0] - m[1] * m[1] / m[2], m[2] - m[1] * m[1] / m[0]];
+    if model.dampers[k].acts_on_joint() {
+        return (1.0, inertia[k]);
+    }
     (model.mounts[k].at(0.0).lever.powi(2), inertia[k])
 }
 
@@ -193,7 +200,11 @@ pub fn damper_views(model: &Model, m: &Sensors, kp: f64, kd: f64) -> [DamperView
     let lower = [m.pitch_rate, m.pitch_rate + m.dq[0]];
     let mut views = [DamperView::default(); 2];
     for k in 0..2 {
-        let lever = model.mounts[k].at(m.q[k]).lever;
+        let lever = if model.dampers[k].acts_on_joint() {
+            1.0
+        } else {
+            model.mounts[k].at(m.q[k]).lever
+        };
         views[k] = DamperView {
             rate: lever * m.dq[k],
             lever,

@@ -38,6 +38,7 @@ pub fn model_keys(m: DamperModel) -> toml::Table {
         DamperKind::Bingham(b) => table_of(&b),
         DamperKind::BoucWen(b) => table_of(&b),
         DamperKind::Maxwell(mx) => table_of(&mx),
+        DamperKind::RotaryShear(r) => table_of(&r),
     }
 }
 
@@ -63,6 +64,7 @@ impl DamperConfig {
             DamperKind::Bingham(b) => t.extend(table_of(b)),
             DamperKind::BoucWen(b) => t.extend(table_of(b)),
             DamperKind::Maxwell(m) => t.extend(table_of(m)),
+            DamperKind::RotaryShear(r) => t.extend(table_of(r)),
         }
         t.extend(table_of(&self.damper.thermal));
         t
@@ -103,6 +105,9 @@ impl DamperConfig {
             DamperModel::Bingham => DamperKind::Bingham(part::<Bingham>(params)?),
             DamperModel::BoucWen => DamperKind::BoucWen(part::<BoucWen>(params)?),
             DamperModel::Maxwell => DamperKind::Maxwell(part::<Maxwell>(params)?),
+            DamperModel::RotaryShear => DamperKind::RotaryShear(part::<
+                crate::sim::damper::rotary_shear::RotaryShear,
+            >(params)?),
         };
         Ok(DamperConfig {
             mount: part(mount)?,

@@ -279,6 +279,23 @@ fn damper_rules(p: &str, d: &DamperConfig) -> SimResult<()> {
             ));
         }
     }
+    if let DamperKind::RotaryShear(r) = &d.damper.kind {
+        use crate::sim::damper::rotary_shear::RotaryGeometry;
+        if r.shear_geometry == RotaryGeometry::Disc && r.shear_inner_radius >= r.shear_radius {
+            return Err(SimError::invalid(
+                &format!("{p}.shear_inner_radius"),
+                r.shear_inner_radius,
+                format!("0 <= value < {p}.shear_radius = {} m", r.shear_radius),
+            ));
+        }
+        if p.starts_with("quarter_car") {
+            return Err(SimError::invalid(
+                &format!("{p}.model"),
+                "\"rotary-shear\"",
+                "a linear damper model (rotary-shear acts on a joint of the robot)",
+            ));
+        }
+    }
     if let DamperKind::BoucWen(bw) = &d.damper.kind {
         if bw.c0a + bw.c1a <= 0.0 {
             return Err(SimError::invalid(
