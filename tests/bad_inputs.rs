@@ -211,13 +211,14 @@ fn a_step_beyond_the_stability_limit_is_refused() {
 
 #[test]
 fn a_diverging_run_stops_with_a_clear_error() {
-    // a Bouc-Wen damper with a hundred times the published A: its evolutionary variable is far
-    // too stiff for a 1 ms step (the automatic step would be 1e-4 s)
+    // a Bouc-Wen damper with a hundred times the published gamma and beta: in motion its
+    // evolutionary variable is far too stiff for a fixed 1 ms step (the automatic step follows it)
     let p = presets::find("default").unwrap();
     let o = vec![
         "sim.dt=0.001".to_string(),
         "damper1.model=bouc-wen".to_string(),
-        "damper1.a=3e4".to_string(),
+        "damper1.gamma=3.63e8".to_string(),
+        "damper1.beta=3.63e8".to_string(),
     ];
     let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();
     let model = Model::build(&s, &presets::read_data).unwrap();

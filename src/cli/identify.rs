@@ -59,7 +59,7 @@ pub fn run(a: &IdentifyArgs) -> SimResult<()> {
             let arm = ArmModel::from_config(&sc.arm, [0.0, 0.0]);
             let m11 = arm.mass_matrix(0.0)[0];
             let w = std::f64::consts::TAU * id.natural_frequency_hz;
-            Some((m11 * w * w, 2.0 * id.zeta_envelope * m11 * w, m11))
+            Some((m11 * w * w, 2.0 * id.zeta * m11 * w, m11))
         }
         None => None,
     };
@@ -75,33 +75,58 @@ pub fn run(a: &IdentifyArgs) -> SimResult<()> {
     }
     let mut rows = vec![
         (
-            "FFT peak".to_string(),
-            num(id.fft_frequency_hz),
-            "Hz".to_string(),
+            "zeta, least-squares fit".to_string(),
+            format!("{} +- {}", num(id.zeta), num(id.zeta_sd)),
+            "one damped mode + offset (Levenberg-Marquardt), 1 sd".to_string(),
         ),
         (
-            "damped frequency".into(),
+            "damped frequency, fit".into(),
+            format!("{} +- {}", num(id.frequency_hz), num(id.frequency_sd_hz)),
+            "Hz".into(),
+        ),
+        (
+            "natural frequency, fit".into(),
+            format!(
+                "{} +- {}",
+                num(id.natural_frequency_hz),
+                num(id.natural_frequency_sd_hz)
+            ),
+            "Hz".into(),
+        ),
+        (
+            "residual rms".into(),
+            num(id.residual_rms),
+            format!(
+                "{}; lag-1 correlation {}, {} % of the variance explained, fit from t = {} s",
+                a.column,
+                num(id.residual_correlation),
+                num(100.0 * id.explained_variance),
+                num(id.fit_from)
+            ),
+        ),
+        (
+            "FFT peak".to_string(),
+            num(id.fft_frequency_hz),
+            "Hz (secondary)".to_string(),
+        ),
+        (
+            "damped frequency, peaks".into(),
             format!(
                 "{} +- {}",
                 num(id.damped_frequency_hz),
                 num(id.damped_frequency_sd_hz)
             ),
-            "Hz (mean peak period)".into(),
-        ),
-        (
-            "natural frequency".into(),
-            num(id.natural_frequency_hz),
-            "Hz".into(),
+            "Hz (mean peak period, secondary)".into(),
         ),
         (
             "zeta, log decrement".into(),
             num(id.zeta_log_decrement),
-            format!("over {} peaks", id.peaks),
+            format!("over {} peaks (secondary)", id.peaks),
         ),
         (
             "zeta, envelope fit".into(),
             format!("{} +- {}", num(id.zeta_envelope), num(id.zeta_envelope_sd)),
-            String::new(),
+            "peaks only (secondary)".into(),
         ),
     ];
     if let Some((c, b, m)) = equivalent {
@@ -116,5 +141,8 @@ pub fn run(a: &IdentifyArgs) -> SimResult<()> {
         "{}",
         format_table(&format!("{} in {}", a.column, a.signal), &rows)
     );
+    if let Some(w) = &id.warning {
+        eprintln!("warning: {w}");
+    }
     Ok(())
 }

@@ -13,6 +13,81 @@ use crate::sim::arm::{ArmModel, G};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::scenario::Chassis;
 
+/// Static loads with unilateral contact (an active set). Rigid hull, small angles; with the hull
+/// sunk by `s` and pitched by `p` from the pose where every suspension spring and contact is at
+/// its free length, station i is pushed down by `d_i = s + a_i p`. A station touches when
+/// `k_s d_i + m_w g > 0`; then its wheel sits at `w_i = (k_s d_i + m_w g) / (k_s + k_t)` and its
+/// suspension carries `S_i = k_eq d_i - m_w g k_s / (k_s + k_t)` (`k_eq` the series stiffness);
+/// a lifted station's wheel hangs on its spring (`S_i = -m_w g`) with clearance
+/// `-(d_i + m_w g / k_s)`. The hull's balance `sum S_i = M g`, `sum a_i S_i = g sum m_k x_k` is
+/// solved for `s`, `p` on the set of touching stations, which is updated until it is consistent.
+/// With every station touching this is the familiar `S_i = alpha + beta a_i`.
+/// Returns `(S_i, clearance_i)`; refuses a robot whose centre of gravity lies outside the support.
+fn static_loads(c: &Chassis, total_mass: f64, mx: f64) -> SimResult<(Vec<f64>, Vec<f64>)> {
+    let a = &c.wheel_x;
+    let x_cg = mx / total_mass;
+    let lo = a.iter().cloned().fold(f64::MAX, f64::min);
+    let hi = a.iter().cloned().fold(f64::MIN, f64::max);
+    let tol = 1e-9 * (hi - lo).max(1e-3);
+    let refuse = || {
+        SimError::Physics {
+        message: format!(
+            "no static equilibrium, the robot would tip over: the combined centre of gravity of hull and arm lies at x = {x_cg:.3} m \
+             (hull frame, from the hull's CG), outside its support between the rearmost station at {lo} m and the \
+             foremost at {hi} m (chassis.wheel_x); move the arm's masses (arm.*, chassis.hinge) or the stations"
+        ),
+    }
+    };
+    if x_cg < lo - tol || x_cg > hi + tol {
+        return Err(refuse());
+    }
+    let (ks, kt, mw) = (c.suspension_stiffness, c.track_stiffness, c.wheel_mass * G);
+    let keq = ks * kt / (ks + kt);
+    let off = mw * ks / (ks + kt);
+    let (f, m) = (total_mass * G, G * mx);
+    let mut touching = vec![true; a.len()];
+    for _ in 0..=2 * a.len() {
+        // sum over touching of keq (s + a_i p) - off, plus -mw per lifted station
+        let (mut n, mut sa, mut saa, mut r1, mut r2) = (0.0, 0.0, 0.0, f, m);
+        for (i, &ai) in a.iter().enumerate() {
+            if touching[i] {
+                n += keq;
+                sa += keq * ai;
+                saa += keq * ai * ai;
+                r1 += off;
+                r2 += off * ai;
+            } else {
+                r1 += mw;
+                r2 += mw * ai;
+            }
+        }
+        let det = n * saa - sa * sa;
+        if det.abs() <= 1e-12 * n * saa.max(1e-300) {
+            // one station (or stations at one place) left: the CG sits over it
+            return Err(refuse());
+        }
+        let sink = (saa * r1 - sa * r2) / det;
+        let pitch = (n * r2 - sa * r1) / det;
+        let d: Vec<f64> = a.iter().map(|ai| sink + ai * pitch).collect();
+        let now: Vec<bool> = d.iter().map(|di| ks * di + mw > 0.0).collect();
+        if now == touching {
+            let loads = d
+                .iter()
+                .zip(&touching)
+                .map(|(di, t)| if *t { keq * di - off } else { -mw })
+                .collect();
+            let gap = d
+                .iter()
+                .zip(&touching)
+                .map(|(di, t)| if *t { 0.0 } else { -(di + mw / ks) })
+                .collect();
+            return Ok((loads, gap));
+        }
+        touching = now;
+    }
+    Err(refuse())
+}
+
 /// Constant parameters of the chassis and its static equilibrium.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ChassisModel {
@@ -32,8 +107,11 @@ pub struct ChassisModel {
     pub c_t: f64,
     /// Static suspension force per station `S_i` [N].
     pub suspension_static: Vec<f64>,
-    /// Static contact load per station `W_i = S_i + m_w g` [N].
+    /// Static contact load per station `W_i = S_i + m_w g` [N]; 0 for a station that lifts off.
     pub contact_static: Vec<f64>,
+    /// Static clearance between a lifted station's wheel and the ground [m] (0 where it touches):
+    /// the wheel must move down this far before the contact pushes.
+    pub gap: Vec<f64>,
     /// Hull mass without the arm [kg].
     pub hull_mass: f64,
     /// Hull pitch inertia about O without the arm [kg m^2].
@@ -69,35 +147,10 @@ impl ChassisModel {
                 .map(|m| m.0 * (m.1[0].powi(2) + m.1[1].powi(2)))
                 .sum::<f64>();
 
-        // Static loads S_i = alpha + beta a_i (rigid hull on equal series springs):
-        // sum S_i = M g, sum a_i S_i = g sum m_k x_k.
-        let n = c.wheel_x.len() as f64;
-        let sa: f64 = c.wheel_x.iter().sum();
-        let saa: f64 = c.wheel_x.iter().map(|x| x * x).sum();
-        let det = n * saa - sa * sa;
-        let f = total_mass * G;
-        let m = G * mx;
-        let alpha = (f * saa - sa * m) / det;
-        let beta = (n * m - sa * f) / det;
-        let suspension_static: Vec<f64> = c.wheel_x.iter().map(|x| alpha + beta * x).collect();
-        for (i, s) in suspension_static.iter().enumerate() {
-            if *s <= 0.0 {
-                return Err(SimError::Physics {
-                    message: format!(
-                        "no static equilibrium: road-wheel station {} (chassis.wheel_x[{i}] = {} m) would have to \
-                         pull the hull down ({s:.1} N); the centre of gravity of hull and arm lies at x = {:.3} m, \
-                         move the stations (chassis.wheel_x) or the arm (chassis.hinge, arm.*) so that it lies \
-                         between them",
-                        i + 1,
-                        c.wheel_x[i],
-                        mx / total_mass
-                    ),
-                });
-            }
-        }
+        let (suspension_static, gap) = static_loads(c, total_mass, mx)?;
         let contact_static = suspension_static
             .iter()
-            .map(|s| s + c.wheel_mass * G)
+            .map(|s| (s + c.wheel_mass * G).max(0.0))
             .collect();
         Ok(ChassisModel {
             stations: c.wheel_x.clone(),
@@ -109,6 +162,7 @@ impl ChassisModel {
             c_t: c.track_damping,
             suspension_static,
             contact_static,
+            gap,
             hull_mass: c.mass,
             hull_inertia: c.pitch_inertia,
             total_mass,

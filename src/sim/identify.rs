@@ -1,23 +1,60 @@
 //! Identification of a recorded oscillation (MODEL.md section 10, the paper's "dynamic
 //! characteristics according to the results of the oscillation analysis"): the dominant
-//! frequency by FFT peak, and the damping ratio by logarithmic decrement and by an exponential
-//! envelope fit, each with an uncertainty estimate.
+//! frequency by FFT peak; frequency and damping ratio by a nonlinear least-squares fit of one
+//! damped mode with an offset to the record ([`crate::sim::decay_fit`], the primary estimate,
+//! with covariance-based standard deviations), and as secondary estimates by logarithmic
+//! decrement and by an exponential fit to the peaks (both biased once the decay runs into the
+//! noise floor, which is why the full fit is primary).
 
+use crate::sim::decay_fit::fit_decay;
 use crate::sim::error::{SimError, SimResult};
 use rustfft::{num_complex::Complex, FftPlanner};
 use serde::Serialize;
 
+/// Fraction of the variance below which, with correlated residuals, a record is not taken for one
+/// damped mode [-].
+pub const MIN_EXPLAINED: f64 = 0.5;
+/// Lag-1 residual correlation above which the fit reports that more than one mode (or a
+/// non-exponential decay) is present [-].
+pub const MAX_RESIDUAL_CORRELATION: f64 = 0.3;
+
 /// What `identify` finds.
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct Identified {
+    /// Damping ratio of the least-squares fit of one damped mode with offset [-] (primary).
+    pub zeta: f64,
+    /// Its standard deviation from the fit's covariance [-].
+    pub zeta_sd: f64,
+    /// Damped frequency of the fit [Hz].
+    pub frequency_hz: f64,
+    /// Its standard deviation [Hz].
+    pub frequency_sd_hz: f64,
+    /// Undamped natural frequency of the fit `sqrt(sigma^2 + w_d^2) / 2 pi` [Hz].
+    pub natural_frequency_hz: f64,
+    /// Its standard deviation [Hz].
+    pub natural_frequency_sd_hz: f64,
+    /// Initial amplitude of the fitted mode at the start of the fit window [signal unit].
+    pub amplitude: f64,
+    /// Fitted offset [signal unit].
+    pub offset: f64,
+    /// RMS of the fit's residuals [signal unit].
+    pub residual_rms: f64,
+    /// Lag-1 autocorrelation of the residuals [-]: about 0 when the residual is white noise; the
+    /// standard deviations are widened by `(1 + r1) / (1 - r1)` when it is positive.
+    pub residual_correlation: f64,
+    /// Fraction of the window's variance the fitted mode explains [-].
+    pub explained_variance: f64,
+    /// Start of the fit window: the record's largest excursion [s].
+    pub fit_from: f64,
+    /// A note when the record holds more than the one mode fitted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub warning: Option<String>,
     /// Frequency of the FFT peak (Hann window, zero-padded, parabolic interpolation) [Hz].
     pub fft_frequency_hz: f64,
     /// Damped frequency from the mean period of the decay's peaks [Hz].
     pub damped_frequency_hz: f64,
     /// Its standard uncertainty [Hz].
     pub damped_frequency_sd_hz: f64,
-    /// Undamped natural frequency `f_d / sqrt(1 - zeta^2)` [Hz].
-    pub natural_frequency_hz: f64,
     /// Damping ratio from the logarithmic decrement between the first and last peak used [-].
     pub zeta_log_decrement: f64,
     /// Damping ratio from a least-squares fit of ln(peak) against time, weighted by peak^2 [-].
@@ -152,11 +189,58 @@ pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
     };
     let zeta_env = sigma / (sigma * sigma + wd * wd).sqrt();
     let dzeta = wd * wd / (sigma * sigma + wd * wd).powf(1.5);
+
+    // the primary estimate: one damped mode with offset, fitted to every sample of the window
+    let tau: Vec<f64> = t[start..].iter().map(|v| v - t[start]).collect();
+    // start from the FFT peak (robust to noise peaks) and the envelope's decay rate
+    let w0 = std::f64::consts::TAU * fft_f;
+    let fit = fit_decay(&tau, &x[start..], sigma.max(0.0), w0).ok_or_else(|| SimError::Data {
+        file: "signal".into(),
+        line: None,
+        message: "the least-squares fit of a damped mode did not converge".into(),
+    })?;
+    let (zeta, zeta_sd) = fit.zeta();
+    let (f_fit, f_sd) = fit.damped_frequency();
+    let (fn_fit, fn_sd) = fit.natural_frequency();
+    let correlated = fit.residual_correlation > MAX_RESIDUAL_CORRELATION;
+    if correlated && fit.explained < MIN_EXPLAINED {
+        return Err(SimError::Data {
+            file: "signal".into(),
+            line: None,
+            message: format!(
+                "the record is not one damped mode: the best single-mode fit ({f_fit:.3} Hz) explains only {:.0} % \
+                 of its variance and leaves a correlated residual (lag-1 correlation {:.2}); filter the record \
+                 around one mode first",
+                100.0 * fit.explained,
+                fit.residual_correlation
+            ),
+        });
+    }
+    let warning = correlated.then(|| {
+        format!(
+            "the residual is correlated (lag-1 correlation {:.2}): the record holds more than the fitted \
+             mode ({:.0} % of the variance explained); the standard deviations are widened for it",
+            fit.residual_correlation,
+            100.0 * fit.explained
+        )
+    });
     Ok(Identified {
+        zeta,
+        zeta_sd,
+        frequency_hz: f_fit,
+        frequency_sd_hz: f_sd,
+        natural_frequency_hz: fn_fit,
+        natural_frequency_sd_hz: fn_sd,
+        amplitude: fit.p[0].hypot(fit.p[1]),
+        offset: fit.p[2],
+        residual_rms: fit.residual_rms,
+        residual_correlation: fit.residual_correlation,
+        explained_variance: fit.explained,
+        fit_from: t[start],
+        warning,
         fft_frequency_hz: fft_f,
         damped_frequency_hz: fd,
         damped_frequency_sd_hz: sd_tp / (tp * tp),
-        natural_frequency_hz: fd / (1.0 - zeta_env * zeta_env).max(1e-12).sqrt(),
         zeta_log_decrement: zeta_ld,
         zeta_envelope: zeta_env,
         zeta_envelope_sd: dzeta * sd_sigma,

@@ -15,8 +15,6 @@ use crate::sim::state::{Layout, State, MAX_STATES};
 
 /// Default largest time step [s].
 pub const DEFAULT_DT: f64 = 1e-3;
-/// Largest time step with a Bouc-Wen damper [s] (its evolutionary variable is stiff).
-pub const BOUC_WEN_DT: f64 = 1e-4;
 
 /// A resolver for files named inside a scenario (relative paths), supplied by the driver: the
 /// file system on the command line, embedded assets in the browser.
@@ -47,6 +45,8 @@ pub struct Model {
     pub coupling: Coupling,
     /// Largest integration step [s].
     pub dt: f64,
+    /// Whether the step also follows the dampers' local rates (automatic step, `sim.dt` unset).
+    pub adaptive: bool,
     /// Output sample period [s].
     pub output_period: f64,
     /// The controller.
@@ -111,6 +111,7 @@ impl Model {
             road,
             coupling: s.sim.coupling,
             dt: DEFAULT_DT,
+            adaptive: s.sim.dt.is_none(),
             output_period: 1.0 / s.sim.output_rate,
             controller: Controller::from_config(&s.control),
             cg_height: c.cg_height,
@@ -153,7 +154,8 @@ impl Model {
                     .viscosity_factor(d.thermal.ambient + 60.0)
                     .max(1e-3);
             let (rate, w) = match &d.kind {
-                DamperKind::None | DamperKind::BoucWen(_) => (0.0, 0.0),
+                DamperKind::None => (0.0, 0.0),
+                DamperKind::BoucWen(bw) => (bw.constant_rate(bw.driver_gain * i_max), 0.0),
                 DamperKind::Viscous(c) => (c * hot * lever2 / inertia_k, 0.0),
                 DamperKind::Bingham(b) => {
                     let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
@@ -161,7 +163,7 @@ impl Model {
                     let plastic = b.yield_force(0.0, eta, tau) + b.seal_friction;
                     (
                         (plastic / b.smooth_velocity + b.viscous_coefficient(eta)) * lever2
-                            / inertia[k],
+                            / inertia_k,
                         0.0,
                     )
                 }
@@ -184,20 +186,14 @@ impl Model {
 
     /// The automatic step: [`DEFAULT_DT`], reduced so that RK4 stays well inside its stability
     /// region (`lambda dt <= 1.5` for the fastest decay, `omega dt <= 0.4` for the fastest
-    /// oscillation), and [`BOUC_WEN_DT`] with a Bouc-Wen damper; rounded down to 1, 2 or 5 times a
-    /// power of ten so that steps stay aligned with output and controller samples.
+    /// oscillation); rounded down to 1, 2 or 5 times a power of ten so that steps stay aligned with
+    /// output and controller samples. A Bouc-Wen damper's motion-dependent rate shortens single
+    /// steps further during the run (see [`crate::sim::step_limit`]).
     pub fn auto_dt(&self) -> f64 {
         let (omega, lambda) = self.fastest_rates();
-        let mut dt = DEFAULT_DT
+        let dt = DEFAULT_DT
             .min(0.4 / omega.max(1e-12))
             .min(1.5 / lambda.max(1e-12));
-        if self
-            .dampers
-            .iter()
-            .any(|d| matches!(d.kind, DamperKind::BoucWen(_)))
-        {
-            dt = dt.min(BOUC_WEN_DT);
-        }
         let unit = 10f64.powf(dt.log10().floor());
         let mantissa = [5.0, 2.0, 1.0]
             .into_iter()

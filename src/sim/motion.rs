@@ -1,5 +1,12 @@
 //! Prescribed base motion from a measured CSV `t,z_A,theta[,x_A]` (MODEL.md section 3), the way
 //! the paper measured it from video: interpolated by cubic splines and differentiated analytically.
+//!
+//! A recording often holds only `t, z_A, theta` (an IMU on the hull and a height). The hinge's
+//! horizontal motion then follows from the hull's rigid-body kinematics at constant forward speed
+//! `v`: the CG moves as `x_O = v t`, and A sits at hull-frame offset `(a_x, a_z)`, so
+//! `x_A = v t + a_x cos(theta) - a_z sin(theta)` (world x = 0 at the CG at t = 0, as in a chassis
+//! run), `x_A' = v - theta' (a_x sin(theta) + a_z cos(theta))`,
+//! `x_A'' = -theta'' (a_x sin(theta) + a_z cos(theta)) - theta'^2 (a_x cos(theta) - a_z sin(theta))`.
 
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::spline::Spline;
@@ -12,7 +19,7 @@ pub struct Motion {
     pub z_a: Spline,
     /// `theta(t)`: hull pitch [rad], > 0 nose-up.
     pub theta: Spline,
-    /// `x_A(t)` [m] when the file has it; otherwise `x_A = x_A(0) + v t`.
+    /// `x_A(t)` [m] when the file has it; otherwise reconstructed from the pitch (module docs).
     pub x_a: Option<Spline>,
 }
 
@@ -76,13 +83,14 @@ impl Motion {
         })
     }
 
-    /// Base kinematics at time `t` [s]; `x0` [m] and `speed` [m/s] give `x_A` when the file has none.
-    pub fn at(&self, t: f64, x0: f64, speed: f64) -> BaseMotion {
+    /// Base kinematics at time `t` [s]; the hinge's hull-frame offset `hinge` [m] and `speed`
+    /// [m/s] give `x_A` when the file has none.
+    pub fn at(&self, t: f64, hinge: [f64; 2], speed: f64) -> BaseMotion {
         let (z, vz, az) = self.z_a.eval(t);
         let (theta, dtheta, ddtheta) = self.theta.eval(t);
         let (x, vx, ax) = match &self.x_a {
             Some(s) => s.eval(t),
-            None => (x0 + speed * t, speed, 0.0),
+            None => hinge_x(t, hinge, speed, theta, dtheta, ddtheta),
         };
         BaseMotion {
             x,
@@ -96,4 +104,24 @@ impl Motion {
             ddtheta,
         }
     }
+}
+
+/// `(x_A, x_A', x_A'')` [m, m/s, m/s^2] of a hinge at hull-frame offset `hinge` [m] on a hull that
+/// moves forward at `speed` [m/s] with pitch `theta` [rad] and its rates (module docs).
+pub fn hinge_x(
+    t: f64,
+    [ax, az]: [f64; 2],
+    speed: f64,
+    theta: f64,
+    dtheta: f64,
+    ddtheta: f64,
+) -> (f64, f64, f64) {
+    let (s, c) = theta.sin_cos();
+    let along = ax * s + az * c;
+    let across = ax * c - az * s;
+    (
+        speed * t + across,
+        speed - dtheta * along,
+        -ddtheta * along - dtheta * dtheta * across,
+    )
 }

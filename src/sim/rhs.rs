@@ -72,7 +72,7 @@ pub fn rhs(
             let (ze, slope) = model.road.envelope(x_hull + a, ch.wheel_radius);
             let dze = slope * ch.speed;
             let w = ch.contact_static[i];
-            let contact = (w + ch.k_t * (ze - zw) + ch.c_t * (dze - dzw)).max(0.0);
+            let contact = (w + ch.k_t * (ze - zw - ch.gap[i]) + ch.c_t * (dze - dzw)).max(0.0);
             let fs = ch.k_s * (zw - z - a * s) + ch.c_s * (dzw - dz - a * dtheta * c);
             dy[lay.wheel + i] = dzw;
             dy[lay.wheel_rate + i] = (contact - w - fs) / ch.wheel_mass;
@@ -110,7 +110,7 @@ pub fn rhs(
     // --- hull accelerations, hinge A kinematics and arm accelerations ---
     let ddq = match &model.motion {
         Some(motion) => {
-            p.base = motion.at(t, ax, ch.speed);
+            p.base = motion.at(t, ch.hinge, ch.speed);
             let b = &p.base;
             model
                 .arm

@@ -98,10 +98,11 @@ impl Simulation {
             }
             // the next event, or a full step; an event a hair beyond a full step is taken at once
             let event = next_out.min(next_ctrl).min(t_end);
-            let target = if event <= t + model.dt * (1.0 + 1e-6) {
+            let dt = crate::sim::step_limit::step_limit(model, &self.scratch.probe);
+            let target = if event <= t + dt * (1.0 + 1e-6) {
                 event
             } else {
-                t + model.dt
+                t + dt
             };
             rk4_finish(model, &mut self.state, target - t, &mut self.scratch);
             self.state.t = target;

@@ -55,6 +55,15 @@ pub struct BoucWenRates {
     pub dz: f64,
     /// `y'` [m/s].
     pub dy: f64,
+    /// Power dissipated in the dashpots and the hysteretic element [W] (never negative for
+    /// `gamma >= |beta|`): the absorbed power `F x'` less the rates of the energies stored in the
+    /// springs `k0`, `k1` and in the evolutionary variable, `alpha z^2 / (2 A)`.
+    pub dissipated: f64,
+    /// Local decay rate of the internal states [1/s], the largest eigenvalue magnitude of the
+    /// Jacobian of `(z', y')`: `n (gamma + |beta|) |z|^(n-1) |x' - y'| + A alpha / (c0 + c1)
+    /// + k0 / (c0 + c1)`; near `|z| = z_max` the first term is `2 sqrt(A (gamma + beta)) |x' - y'|`
+    /// for `n = 2`. The step limit of the integrator follows it.
+    pub stiffness_rate: f64,
 }
 
 impl BoucWen {
@@ -103,12 +112,47 @@ impl BoucWen {
         };
         let dz = -self.gamma * rel.abs() * z * zn1 - self.beta * rel * zn + self.a * rel;
         let force = self.scale * (c1 * dy + self.k1 * (x - self.x0));
+        // F x' = d/dt [k1 (x - x0)^2 / 2 + k0 (x - y)^2 / 2 + alpha z^2 / (2 A)] + P_d, with
+        // P_d = c1 y'^2 + c0 rel^2 + (alpha / A) (gamma |rel| |z|^(n+1) + beta rel z |z|^n)
+        let hysteretic = if self.a > 0.0 {
+            alpha / self.a * (self.gamma * rel.abs() * az * zn + self.beta * rel * z * zn)
+        } else {
+            0.0
+        };
+        let dissipated = self.scale * (c1 * dy * dy + c0 * rel * rel + hysteretic);
+        let stiffness_rate = self.n * (self.gamma + self.beta.abs()) * zn1 * rel.abs()
+            + (self.a * alpha + self.k0) / (c0 + c1);
         BoucWenRates {
             force,
             du: -self.eta * (u - v_cmd),
             dz,
             dy,
+            dissipated,
+            stiffness_rate,
         }
+    }
+
+    /// Post-yield asymptote of the force [N] at rod speed `v` [m/s] and voltage `u` [V]: with `z`
+    /// saturated at `z_max = (A / (gamma + beta))^(1/n)` and the spring `k0` relaxed, `y'` tends to
+    /// `(alpha z_max sign(v) + c0 v) / (c0 + c1)`, so `F = c1 y' = c1 / (c0 + c1) (c0 v + alpha
+    /// z_max sign(v))` (about 0.93 times the bracket for Spencer's prototype). This is the
+    /// characteristic that controllers invert; the accumulator `k1 (x - x0)` is left out.
+    pub fn asymptote(&self, v: f64, u: f64) -> f64 {
+        let u = u.max(0.0);
+        let z_max = (self.a / (self.gamma + self.beta)).powf(1.0 / self.n);
+        let c0 = self.c0a + self.c0b * u;
+        let c1 = self.c1a + self.c1b * u;
+        let alpha = self.alpha_a + self.alpha_b * u;
+        self.scale * c1 / (c0 + c1) * (c0 * v + alpha * z_max * v.signum())
+    }
+
+    /// The slowest-varying rate bound of the model [1/s], independent of the motion: the voltage
+    /// filter `eta` and the linear part of [`BoucWenRates::stiffness_rate`] at voltage `u_max` [V].
+    pub fn constant_rate(&self, u_max: f64) -> f64 {
+        let u = u_max.max(0.0);
+        let alpha = self.alpha_a + self.alpha_b * u;
+        let c = self.c0a + self.c0b * u + self.c1a + self.c1b * u;
+        self.eta.max((self.a * alpha + self.k0) / c)
     }
 
     /// Force at rest at `x = 0` with settled internal states: `-k1 x0` scaled [N].

@@ -58,6 +58,12 @@ pub struct DamperOutput {
     pub force: f64,
     /// Effective coil current [A] (after the field lag); 0 for passive dampers.
     pub current: f64,
+    /// Power dissipated as heat [W]: the absorbed power `R v` less what the model's springs and
+    /// accumulator store (Bouc-Wen, Maxwell); equal to `R v` for the other models.
+    pub dissipated: f64,
+    /// Local decay rate of the damper's internal states [1/s] that the automatic step follows
+    /// (Bouc-Wen); 0 for the others, whose rates the model bounds once at build.
+    pub stiffness_rate: f64,
 }
 
 impl Damper {
@@ -118,6 +124,7 @@ impl Damper {
     pub fn eval(&self, x: f64, v: f64, i_cmd: f64, s: &[f64], ds: &mut [f64]) -> DamperOutput {
         let temp = s[SLOT_TEMPERATURE];
         let mut out = DamperOutput::default();
+        let mut stored_rate = 0.0;
         ds[2..DAMPER_SLOTS].fill(0.0);
         match &self.kind {
             DamperKind::None => {}
@@ -135,6 +142,8 @@ impl Damper {
                 let eta = m.inner.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
                 let (f, dfs) = m.rates(x, v, s[3], i, eta);
                 ds[3] = dfs;
+                // the series spring stores F_s^2 / (2 c_s), the parallel spring and preload their share
+                stored_rate = (f - s[3]) * v + s[3] * dfs / m.series_stiffness;
                 out.force = f;
                 out.current = i;
             }
@@ -143,6 +152,8 @@ impl Damper {
                 ds[2] = r.du;
                 ds[3] = r.dz;
                 ds[4] = r.dy;
+                stored_rate = r.force * v - r.dissipated;
+                out.stiffness_rate = r.stiffness_rate;
                 out.force = r.force;
                 out.current = if bw.driver_gain > 0.0 {
                     s[2].max(0.0) / bw.driver_gain
@@ -152,8 +163,9 @@ impl Damper {
             }
         }
         let power = out.force * v;
+        out.dissipated = power - stored_rate;
         ds[SLOT_ENERGY] = power;
-        ds[SLOT_TEMPERATURE] = self.thermal.rate(power, temp);
+        ds[SLOT_TEMPERATURE] = self.thermal.rate(out.dissipated, temp);
         out
     }
 
@@ -180,7 +192,7 @@ fn lagged_current(tau: f64, i_eff: f64, i_cmd: f64) -> (f64, f64) {
 impl Damper {
     /// Steady force [N] at rod speed `v` [m/s] and coil current `i` [A] at temperature `temp`
     /// [degC]: the characteristic a controller inverts (Bouc-Wen: its post-yield asymptote
-    /// `c0(u) v + alpha(u) z_max sign(v)`, `z_max = (A / (gamma + beta))^(1/n)`).
+    /// `c1 / (c0 + c1) (c0(u) v + alpha(u) z_max sign(v))`, see [`BoucWen::asymptote`]).
     pub fn steady_force(&self, v: f64, i: f64, temp: f64) -> f64 {
         let f = self.thermal.viscosity_factor(temp);
         match &self.kind {
@@ -188,13 +200,7 @@ impl Damper {
             DamperKind::Viscous(c) => c * f * v,
             DamperKind::Bingham(b) => b.force(v, i, b.fluid.viscosity_40 * f),
             DamperKind::Maxwell(m) => m.inner.force_exact(v, i, m.inner.fluid.viscosity_40 * f),
-            DamperKind::BoucWen(bw) => {
-                let u = bw.driver_gain * i;
-                let z_max = (bw.a / (bw.gamma + bw.beta)).powf(1.0 / bw.n);
-                bw.scale
-                    * ((bw.c0a + bw.c0b * u) * v
-                        + (bw.alpha_a + bw.alpha_b * u) * z_max * v.signum())
-            }
+            DamperKind::BoucWen(bw) => bw.asymptote(v, bw.driver_gain * i),
         }
     }
 
