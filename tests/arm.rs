@@ -193,6 +193,9 @@ fn two_way_coupling_conserves_energy_without_damping() {
             "damper2.model=none",
             "sim.coupling=two-way",
             "sim.dt=1e-4",
+            // the stiff joints this bound was set with (the default is now MODEL.md's 4000 / 1800)
+            "arm.c1=10000",
+            "arm.c2=4500",
         ],
     );
     let lay = model.layout;

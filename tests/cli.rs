@@ -118,7 +118,8 @@ fn the_default_preset_makes_the_papers_point() {
     let (off, on) = (rms("0"), rms("2"));
     // millimetres to centimetres at C, and tens of percent between 0 A and full current
     assert!(off > 1e-3 && off < 0.1, "rms_dC at 0 A: {off} m");
-    assert!(on < 0.7 * off, "0 A: {off} m, 2 A: {on} m");
+    // (two-way coupling, the default: about 26 %; the one-way runs claimed about 60 %)
+    assert!(on < 0.8 * off, "0 A: {off} m, 2 A: {on} m");
 }
 
 #[test]

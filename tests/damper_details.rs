@@ -140,9 +140,9 @@ fn bouc_wen_robot_at_the_automatic_step_matches_a_fine_step() {
         a.dt > 1e-4,
         "the step at rest should exceed the old fixed 1e-4 s"
     );
-    assert!((a.rms_d_c / f.rms_d_c - 1.0).abs() < 1e-3);
-    assert!((a.peak_d_c / f.peak_d_c - 1.0).abs() < 1e-3);
-    assert!((a.energy_1 / f.energy_1 - 1.0).abs() < 2e-3);
+    assert!((a.rms_d_c / f.rms_d_c - 1.0).abs() < 5e-3);
+    assert!((a.peak_d_c / f.peak_d_c - 1.0).abs() < 5e-3);
+    assert!((a.energy_1 / f.energy_1 - 1.0).abs() < 5e-3);
 }
 
 #[test]

@@ -10,7 +10,13 @@ use mrarm::sim::{Model, Scenario};
 
 /// A heavy payload on a long arm: the CG of hull and arm ends up at about x = 0.3 m, forward of
 /// the 0.22 m up to which all five stations (at -0.44 .. 0.44 m) stay loaded.
-const FORWARD: &[&str] = &["arm.payload=30", "arm.l1=1.0", "chassis.hinge=[0.40, 0.20]"];
+const FORWARD: &[&str] = &[
+    "arm.payload=30",
+    "arm.l1=1.0",
+    "chassis.hinge=[0.40, 0.20]",
+    "arm.c1=20000",
+    "arm.c2=9000",
+];
 
 #[test]
 fn a_forward_centre_of_gravity_lifts_the_rear_stations() {

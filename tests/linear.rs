@@ -135,6 +135,9 @@ fn stepped_sines_of_linear_scenarios_match_the_linear_response() {
             scenario(
                 "default",
                 &[
+                    // stiff joints: their modes decay within the stepped sine's settling time
+                    "arm.c1=10000",
+                    "arm.c2=4500",
                     "damper1.model=viscous",
                     "damper2.model=viscous",
                     "damper1.viscosity_temperature_coefficient=0",
@@ -145,7 +148,15 @@ fn stepped_sines_of_linear_scenarios_match_the_linear_response() {
             "dC_z",
         ),
         (
-            scenario("default", &["damper1.model=none", "damper2.model=none"]),
+            scenario(
+                "default",
+                &[
+                    "arm.c1=10000",
+                    "arm.c2=4500",
+                    "damper1.model=none",
+                    "damper2.model=none",
+                ],
+            ),
             Input::Theta,
             "q1",
         ),

@@ -8,7 +8,7 @@ use mrarm::sim::{Model, Scenario};
 #[test]
 fn prescribed_motion_reproduces_the_chassis_runs_arm_response() {
     let chassis = run(
-        common::preset_model("default", &["sim.output_rate=2000"]),
+        common::preset_model("default", &["sim.output_rate=2000", "sim.coupling=one-way"]),
         true,
         &mut |_| {},
     )
@@ -20,6 +20,7 @@ fn prescribed_motion_reproduces_the_chassis_runs_arm_response() {
     let p = mrarm::presets::find("default").unwrap();
     let o = vec![
         "chassis.motion=\"recorded.csv\"".to_string(),
+        "sim.coupling=one-way".to_string(),
         "sim.output_rate=2000".to_string(),
     ];
     let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();

@@ -424,7 +424,7 @@ pub fn open_text(live: &mut LiveSim, name: &str, text: &str) {
     if file.to_ascii_lowercase().ends_with(".csv") {
         let mut s = live.scenario.clone();
         s.chassis.motion = Some(file.clone());
-        s.sim.coupling = crate::sim::scenario::Coupling::OneWay;
+        s.sim.coupling = Some(crate::sim::scenario::Coupling::OneWay);
         live.load(s, vec![(file, text.to_string())]);
     } else {
         match Sc::from_toml_str(text, &file) {

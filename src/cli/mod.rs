@@ -8,6 +8,7 @@ mod identify;
 mod laws;
 mod modes;
 mod presets;
+pub mod report;
 mod simulate;
 mod sweep;
 pub mod table;
@@ -44,6 +45,8 @@ pub enum Command {
     Fluid(fluid::FluidArgs),
     /// Compare every control law with passive-off and passive-on on three bumps (Markdown).
     Laws(laws::LawsArgs),
+    /// Print a result table that the README or docs quote (paper, coupling, stiffness, laws, accuracy).
+    Report(report::ReportArgs),
 }
 
 /// Runs the command line; returns the process exit code.
@@ -53,6 +56,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Damper(a)) => damper::run(&a),
         Some(Command::Presets) => presets::run(),
         Some(Command::Laws(a)) => laws::run_laws(&a),
+        Some(Command::Report(a)) => report::run_report(&a),
         Some(Command::Fluid(a)) => fluid::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Modes(a)) => modes::run(&a),

@@ -41,6 +41,9 @@ pub fn run(a: &SimulateArgs) -> SimResult<()> {
             }
         }
     })?;
+    for w in &result.summary.warnings {
+        eprintln!("warning: {w}");
+    }
     if let Some(path) = &a.out {
         write_file(
             path,
@@ -122,6 +125,11 @@ pub fn summary_table(s: &Summary) -> String {
         ("peak |dC_z|".into(), mm(s.peak_d_c_z), "mm".into()),
         ("rms |dB|".into(), mm(s.rms_d_b), "mm".into()),
         ("peak |dB|".into(), mm(s.peak_d_b), "mm".into()),
+        (
+            "residual |dC|".into(),
+            mm(s.residual_d_c),
+            "mm  (mean over the last second)".into(),
+        ),
         (
             "settling time C".into(),
             num(s.settling_time_c),

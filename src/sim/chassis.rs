@@ -13,6 +13,12 @@ use crate::sim::arm::{ArmModel, G};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::scenario::Chassis;
 
+/// Largest share of the pitch inertia about O that the arm's masses may have before a one-way run
+/// with a simulated chassis warns [-]. Measured on the default robot with the whole chassis scaled
+/// (`mrarm report coupling`, docs/model.md "Coupling"): one-way overstates rms |dC| by 9 % at a
+/// share of 0.7 %, 25 % at 2.4 % and about 6 times at the default's 43 %.
+pub const ONE_WAY_SHARE_LIMIT: f64 = 0.01;
+
 /// Static loads with unilateral contact (an active set). Rigid hull, small angles; with the hull
 /// sunk by `s` and pitched by `p` from the pose where every suspension spring and contact is at
 /// its free length, station i is pushed down by `d_i = s + a_i p`. A station touches when
@@ -171,6 +177,12 @@ impl ChassisModel {
             hinge: a,
             speed: c.speed,
         })
+    }
+
+    /// The arm's share of the pitch inertia about O, `(J_O - J_hull) / J_O` [-], with its masses at
+    /// their nominal places: the measure of how valid one-way coupling is (0: exact).
+    pub fn arm_inertia_share(&self) -> f64 {
+        (self.inertia_o - self.hull_inertia) / self.inertia_o
     }
 
     /// Total static track load `F_z,ref` [N].

@@ -241,7 +241,9 @@ pub fn nonlinear_frf(
         match input {
             Input::ZA | Input::Theta => {
                 let pts = ((duration * f * 100.0).ceil() as usize).max(400);
-                let mut t = String::from("t,z_A,theta\n");
+                // an explicit x_A keeps hinge A still: theta turns the arm about A, as in the
+                // linear response (without the column x_A would follow the hull's pitch about O)
+                let mut t = String::from("t,z_A,theta,x_A\n");
                 for k in 0..=pts {
                     let tk = duration * k as f64 / pts as f64;
                     let v = amplitude * (w * tk).sin();
@@ -250,7 +252,7 @@ pub fn nonlinear_frf(
                     } else {
                         (0.0, v)
                     };
-                    t.push_str(&format!("{tk},{z},{th}\n"));
+                    t.push_str(&format!("{tk},{z},{th},0\n"));
                 }
                 motion_text = t;
                 sc.chassis.motion = Some(crate::sim::linear::FIXED.into());

@@ -64,7 +64,7 @@ pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scen
     l.terrain.profile = ProfileKind::Flat;
     l.chassis.motion = fixed_hull.then(|| FIXED.to_string());
     if fixed_hull {
-        l.sim.coupling = crate::sim::scenario::Coupling::OneWay;
+        l.sim.coupling = Some(crate::sim::scenario::Coupling::OneWay);
     }
     l.sim.duration = 1.0;
     l.sim.dt = None;

@@ -28,6 +28,10 @@ pub struct Summary {
     /// Peak of `|dC_z|` [m].
     #[serde(rename = "peak_dC_z")]
     pub peak_d_c_z: f64,
+    /// Residual deviation: mean of `|dC|` over the last second of the run (the whole run if it is
+    /// shorter) [m]: what a damper that holds leaves behind after the bump.
+    #[serde(rename = "residual_dC", default)]
+    pub residual_d_c: f64,
     /// Last time `|dC|` is outside the settling band [s] (0 if it never leaves it).
     #[serde(rename = "settling_time_C")]
     pub settling_time_c: f64,
@@ -66,6 +70,13 @@ pub struct Summary {
     pub samples: usize,
     /// Largest integration step used [s].
     pub dt: f64,
+    /// One-way coupling with a simulated chassis: the arm's share of the pitch inertia about O
+    /// [-], the measure of the run's validity (absent otherwise; docs/model.md, "Coupling").
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub one_way_arm_inertia_share: Option<f64>,
+    /// Warnings about the run's validity (empty when there are none).
+    #[serde(skip_serializing_if = "Vec::is_empty", default)]
+    pub warnings: Vec<String>,
     /// Quarter car: RMS acceleration of the sprung mass [m/s^2]; absent for the robot.
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub rms_body_acc: Option<f64>,
@@ -91,6 +102,8 @@ pub struct Metrics {
     sum_fi2: [f64; MAX_WHEELS],
     sum_r2: [f64; 2],
     sum_power: f64,
+    residual_from: f64,
+    residual: (f64, usize),
 }
 
 impl Metrics {
@@ -122,7 +135,7 @@ impl Metrics {
             s: Summary {
                 name: model.scenario.name.clone(),
                 dt: model.dt,
-                ..Summary::default()
+                ..crate::sim::validity::validity(model)
             },
             sum_acc2: 0.0,
             sum_b2: 0.0,
@@ -132,12 +145,18 @@ impl Metrics {
             sum_fi2: [0.0; MAX_WHEELS],
             sum_r2: [0.0; 2],
             sum_power: 0.0,
+            residual_from: model.scenario.sim.duration - 1.0 - 1e-9,
+            residual: (0.0, 0),
         }
     }
 
     /// Adds one output sample.
     pub fn add(&mut self, x: &Sample) {
         self.n += 1;
+        if x.t >= self.residual_from {
+            self.residual.0 += x.d_c_abs();
+            self.residual.1 += 1;
+        }
         self.sum_acc2 += x.body_acc * x.body_acc;
         let s = &mut self.s;
         let (b, c) = (x.d_b_abs(), x.d_c_abs());
@@ -190,6 +209,7 @@ impl Metrics {
         s.rms_r2 = (self.sum_r2[1] / n).sqrt();
         s.coil_power = self.sum_power / n;
         s.rms_body_acc = self.quarter.then(|| (self.sum_acc2 / n).sqrt());
+        s.residual_d_c = self.residual.0 / self.residual.1.max(1) as f64;
         s
     }
 }

@@ -43,6 +43,7 @@ pub mod step_limit;
 pub mod stroke;
 pub mod sweep;
 pub mod table_csv;
+pub mod validity;
 
 pub use error::{SimError, SimResult};
 pub use model::Model;

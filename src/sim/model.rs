@@ -109,7 +109,7 @@ impl Model {
             mounts,
             dampers,
             road,
-            coupling: s.sim.coupling,
+            coupling: s.sim.coupling_for(c.motion.is_some()),
             dt: DEFAULT_DT,
             adaptive: s.sim.dt.is_none(),
             output_period: 1.0 / s.sim.output_rate,

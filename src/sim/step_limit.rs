@@ -8,8 +8,9 @@ use crate::sim::model::Model;
 use crate::sim::rhs::Probe;
 
 /// Largest product of a damper's local decay rate and the step [-] (RK4's real-axis stability
-/// limit is 2.79; 1 keeps the hysteresis loop's shape within about 0.1 % of a 1e-5 s reference).
-pub const STIFF_RATE_DT: f64 = 1.0;
+/// limit is 2.79; 0.5 keeps rms and peak |dC| of the default robot with Bouc-Wen dampers within
+/// 0.5 % of a 1e-5 s reference, `tests/damper_details.rs`).
+pub const STIFF_RATE_DT: f64 = 0.5;
 
 /// Smallest step the limit may impose [s]: below it a run is better refused by divergence than
 /// slowed to a crawl.

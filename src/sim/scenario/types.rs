@@ -14,14 +14,27 @@ pub enum ModelKind {
     QuarterCar,
 }
 
+impl SimConfig {
+    /// The coupling a run uses: the one set, else two-way for a simulated chassis and one-way
+    /// when `motion` prescribes the base motion.
+    pub fn coupling_for(&self, motion: bool) -> Coupling {
+        self.coupling.unwrap_or(if motion {
+            Coupling::OneWay
+        } else {
+            Coupling::TwoWay
+        })
+    }
+}
+
 /// How the arm and the hull interact.
 #[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum Coupling {
-    /// The paper's method: the arm is rigid for the hull, the hull drives the arm.
-    #[default]
+    /// The paper's method: the arm is rigid for the hull, the hull drives the arm (the only one
+    /// possible with measured base motion, `chassis.motion`).
     OneWay,
-    /// The arm's reaction at A acts back on the hull.
+    /// The arm's reaction at A acts back on the hull (the default).
+    #[default]
     TwoWay,
 }
 
@@ -76,8 +89,11 @@ pub struct SimConfig {
     pub duration: f64,
     /// Output samples per second [Hz] (default 500, range [1, 1e5]).
     pub output_rate: f64,
-    /// `"one-way"` (default, the paper's method) or `"two-way"`.
-    pub coupling: Coupling,
+    /// `"two-way"` or `"one-way"` (the paper's method). Default: two-way for a simulated chassis
+    /// (the arm's reaction at A acts on the hull), one-way with `chassis.motion` (a recording
+    /// cannot be pushed back; two-way is refused there). A one-way run with a simulated chassis
+    /// reports its validity, see docs/model.md.
+    pub coupling: Option<Coupling>,
     /// Largest RK4 time step [s] (range [1e-6, 2e-3]). Leave it out for the automatic choice:
     /// 5e-4 s, reduced where a damper or the wheels need less for stability and accuracy.
     pub dt: Option<f64>,
@@ -90,7 +106,7 @@ impl Default for SimConfig {
         SimConfig {
             duration: 8.0,
             output_rate: 500.0,
-            coupling: Coupling::OneWay,
+            coupling: None,
             dt: None,
             settle_band: 1e-3,
         }
@@ -234,11 +250,10 @@ pub struct Arm {
     pub m_c: f64,
     /// Payload held at C [kg] (default 0, range [0, 1e4]).
     pub payload: f64,
-    /// Torsional stiffness of the rotary assembly at A [N m/rad] (default 10000, range (0, 1e8]).
-    /// MODEL.md's starting value 4000 puts the arm's first mode (3.0 Hz) on the hull's pitch mode
-    /// and the wheel-passing frequency (both about 2.7 Hz at 0.6 m/s); see docs/model.md.
+    /// Torsional stiffness of the rotary assembly at A [N m/rad] (default 4000, MODEL.md's value,
+    /// range (0, 1e8]); decided from two-way runs, see docs/model.md ("Arm").
     pub c1: f64,
-    /// Torsional stiffness of the rotary assembly at B [N m/rad] (default 4500, range (0, 1e8]).
+    /// Torsional stiffness of the rotary assembly at B [N m/rad] (default 1800, range (0, 1e8]).
     pub c2: f64,
     /// Viscous resistance of the assembly at A [N m s/rad] (default 6, range [0, 1e6]).
     pub b1: f64,
@@ -256,8 +271,8 @@ impl Default for Arm {
             m_b: 8.0,
             m_c: 5.0,
             payload: 0.0,
-            c1: 10000.0,
-            c2: 4500.0,
+            c1: 4000.0,
+            c2: 1800.0,
             b1: 6.0,
             b2: 3.0,
         }

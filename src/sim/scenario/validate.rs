@@ -63,7 +63,7 @@ pub fn validate(s: &Scenario) -> SimResult<()> {
     validate_damper("damper1", &s.damper1)?;
     validate_damper("damper2", &s.damper2)?;
     validate_control(&s.control)?;
-    if s.chassis.motion.is_some() && s.sim.coupling == Coupling::TwoWay {
+    if s.chassis.motion.is_some() && s.sim.coupling == Some(Coupling::TwoWay) {
         return Err(SimError::invalid(
             "sim.coupling",
             "\"two-way\"",
