@@ -61,7 +61,7 @@ fn a_forward_centre_of_gravity_lifts_the_rear_stations() {
     }
     // a lifted wheel's clearance continues that line: it would touch exactly at that sinkage
     let s0 = -ch.wheel_mass * G;
-    let d0 = ch.gap[0] * -1.0 + s0 / ch.k_s; // hull point's push at station 1: w_1 + S_1 / k_s
+    let d0 = -ch.gap[0] + s0 / ch.k_s; // hull point's push at station 1: w_1 + S_1 / k_s
     let pred = d[0].1 + slope * (ch.stations[0] - d[0].0);
     assert!((d0 - pred).abs() < 1e-12, "{d0} vs {pred}");
 }

@@ -164,7 +164,7 @@ pub fn fit_decay(tau: &[f64], x: &[f64], sigma0: f64, w0: f64) -> Option<DecayFi
             }
         }
     }
-    if !converged || !(p[4] > 0.0) {
+    if !converged || p[4].is_nan() || p[4] <= 0.0 {
         return None;
     }
     let dof = (n - 5) as f64;

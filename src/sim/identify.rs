@@ -77,7 +77,8 @@ pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
         });
     }
     let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
-    if !(dt > 0.0)
+    if dt.is_nan()
+        || dt <= 0.0
         || t.windows(2)
             .any(|w| ((w[1] - w[0]) - dt).abs() > 1e-6 * dt.max(1e-12) + 1e-9)
     {
