@@ -3,19 +3,19 @@
 //! velocity, and the two-mass oscillator's automatic step for a Bingham damper.
 
 mod common;
+use mrarm::sim::damper::bouc_wen::BoucWen;
 use mrarm::sim::damper::{Damper, DamperKind};
 use mrarm::sim::run::run;
-use mrarm::sim::scenario::{DamperConfig, DamperModel};
+use mrarm::sim::scenario::DamperModel;
 use mrarm::sim::stroke::{drive, StrokeTest};
 
-fn bouc_wen(extra: impl FnOnce(&mut DamperConfig)) -> Damper {
-    let mut cfg = DamperConfig {
-        model: DamperModel::BoucWen,
-        heat_transfer: 0.0, // adiabatic: the temperature rise is the heat
-        ..DamperConfig::default()
-    };
-    extra(&mut cfg);
-    Damper::from_config(&cfg)
+fn bouc_wen(extra: impl FnOnce(&mut BoucWen)) -> Damper {
+    let mut d = Damper::of(DamperModel::BoucWen);
+    d.thermal.heat_transfer = 0.0; // adiabatic: the temperature rise is the heat
+    if let DamperKind::BoucWen(bw) = &mut d.kind {
+        extra(bw);
+    }
+    d
 }
 
 #[test]
@@ -109,7 +109,7 @@ fn bouc_wen_asymptote_on_spencers_loop() {
         let DamperKind::BoucWen(bw) = &d.kind else {
             unreachable!()
         };
-        let accumulator = bw.scale * bw.k1 * (q.x - bw.x0);
+        let accumulator = bw.force_scale * bw.k1 * (q.x - bw.x0);
         let predicted = d.steady_force(q.v, i, 40.0) + accumulator;
         assert!(
             (predicted / q.f - 1.0).abs() < 0.03,

@@ -13,7 +13,7 @@ fn quarter_car(radius: f64) -> Scenario {
         "quarter_car.damper.viscosity_temperature_coefficient=0".to_string(),
         "control.law=constant".to_string(),
         "terrain.profile=flat".to_string(),
-        format!("chassis.wheel_radius={radius}"),
+        format!("quarter_car.wheel_radius={radius}"),
     ]
     .to_vec();
     Scenario::from_toml_with_overrides(presets::find("quarter-car").unwrap().text, "qc", &o)

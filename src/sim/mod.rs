@@ -17,6 +17,7 @@
 //! driver that the command line, the apps and the tests share.
 
 pub mod arm;
+pub mod budget;
 pub mod chassis;
 pub mod control;
 pub mod coupled;
@@ -32,7 +33,10 @@ pub mod model;
 pub mod motion;
 pub mod mount;
 pub mod outputs;
+pub mod plant;
 pub mod quarter_car;
+pub mod random;
+pub mod registry;
 pub mod rhs;
 pub mod road;
 pub mod run;

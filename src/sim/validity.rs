@@ -10,7 +10,8 @@ use crate::sim::scenario::Coupling;
 /// [`ONE_WAY_SHARE_LIMIT`].
 pub fn validity(model: &Model) -> Summary {
     let mut s = Summary::default();
-    let simulated_chassis = model.motion.is_none() && model.quarter_car.is_none();
+    let simulated_chassis =
+        model.motion.is_none() && matches!(model.plant, crate::sim::plant::Plant::Robot);
     if simulated_chassis && model.coupling == Coupling::OneWay {
         let share = model.chassis.arm_inertia_share();
         s.one_way_arm_inertia_share = Some(share);
