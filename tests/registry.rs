@@ -113,7 +113,9 @@ fn defaults_lie_inside_their_bounds_and_slider_ranges_inside_the_valid_range() {
                 );
             }
         }
-        if let Kind::Choice(_) = p.info.kind {
+        // a choice is either optional (its default depends on other keys, e.g. sim.coupling on
+        // chassis.motion) or has a text default
+        if let (Kind::Choice(_), false) = (p.info.kind, p.info.default == DefaultValue::Absent) {
             let DefaultValue::Text(d) = p.info.default else {
                 panic!("{}: a choice needs a text default", p.key)
             };

@@ -183,11 +183,11 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Simulated time.", |s| s.sim.duration),
     num!(key::SIM_OUTPUT_RATE, "Hz", 500.0, (C(1.0), C(1e5)), None,
         "Output samples per second.", |s| s.sim.output_rate),
-    other!(key::SIM_COUPLING, "", Kind::Choice(couplings), DefaultValue::Text("one-way"),
-        "\"one-way\": the arm is rigid for the hull and the hull drives the arm (the paper's method); \"two-way\": the arm's reaction at A acts on the hull."),
+    other!(key::SIM_COUPLING, "", Kind::Choice(couplings), DefaultValue::Absent,
+        "\"two-way\": the arm's reaction at A acts on the hull (the default for a simulated chassis); \"one-way\": the arm is rigid for the hull and the hull drives the arm (the paper's method, and the default with chassis.motion). A one-way run with a simulated chassis reports the arm's share of the pitch inertia and warns above 1 % (docs/model.md)."),
     RootEntry {
         info: info(key::SIM_DT, "s", Kind::Number, DefaultValue::Absent, (C(1e-6), C(2e-3)), None,
-            "Largest RK4 step. Leave it out for the automatic step: 1e-3 s, reduced where the wheels or a damper need less for stability (1e-4 s with a Bouc-Wen damper)."),
+            "Largest RK4 step. Leave it out for the automatic step: 1e-3 s, reduced where the wheels or a damper need less for stability; with a Bouc-Wen damper each step also follows its relative velocity. An explicit sim.dt is taken as given."),
         get: Some(|s: &Scenario| s.sim.dt),
         set: Some(|s: &mut Scenario, v: f64| {
             s.sim.dt = Some(v);
@@ -259,9 +259,9 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Mass of the gripper at C without payload (paper: m_C).", |s| s.arm.m_c),
     num!("arm.payload", "kg", 0.0, (C(0.0), C(1e4)), ui(0.0, 20.0, 0.1),
         "Payload held at C.", |s| s.arm.payload),
-    num!(key::ARM_C1, "N m/rad", 10000.0, (O(0.0), C(1e8)), ui(500.0, 50_000.0, 100.0),
+    num!(key::ARM_C1, "N m/rad", 4000.0, (O(0.0), C(1e8)), ui(500.0, 50_000.0, 100.0),
         "Torsional stiffness of the rotary assembly at A (paper: c1).", |s| s.arm.c1),
-    num!("arm.c2", "N m/rad", 4500.0, (O(0.0), C(1e8)), ui(200.0, 20_000.0, 50.0),
+    num!("arm.c2", "N m/rad", 1800.0, (O(0.0), C(1e8)), ui(200.0, 20_000.0, 50.0),
         "Torsional stiffness of the rotary assembly at B (paper: c2).", |s| s.arm.c2),
     num!("arm.b1", "N m s/rad", 6.0, (C(0.0), C(1e6)), ui(0.0, 100.0, 0.5),
         "Viscous resistance of the assembly at A (paper: b1).", |s| s.arm.b1),

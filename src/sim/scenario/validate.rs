@@ -189,7 +189,7 @@ fn wheel_stations(c: &Chassis) -> SimResult<()> {
 }
 
 fn prescribed_motion(s: &Scenario) -> SimResult<()> {
-    if s.chassis.motion.is_some() && s.sim.coupling == Coupling::TwoWay {
+    if s.chassis.motion.is_some() && s.sim.coupling == Some(Coupling::TwoWay) {
         return Err(SimError::invalid(
             key::SIM_COUPLING,
             "\"two-way\"",
