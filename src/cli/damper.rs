@@ -2,11 +2,11 @@
 
 use super::files::{load_scenario, write_file};
 use super::table::{format_table, num};
-use crate::sim::damper::{Damper, DamperKind};
+use crate::sim::damper::Damper;
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::scenario::validate::validate_damper;
 use crate::sim::scenario::{DamperConfig, DamperModel};
-use crate::sim::stroke::{stroke_test, StrokePoint, StrokeTest};
+use crate::sim::stroke::{damper_model_named, rig_current, stroke_test, StrokePoint, StrokeTest};
 use clap::Args;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -46,29 +46,6 @@ pub struct DamperArgs {
     pub out: Option<PathBuf>,
 }
 
-fn parse_model(name: &str) -> SimResult<DamperModel> {
-    let v = toml::Value::String(name.to_string());
-    serde::Deserialize::deserialize(v).map_err(|_| {
-        SimError::invalid(
-            "--model",
-            format!("\"{name}\""),
-            "one of bingham, bouc-wen, maxwell, viscous, none",
-        )
-    })
-}
-
-fn positive(key: &str, v: f64, hi: f64, unit: &str) -> SimResult<()> {
-    if v.is_finite() && v > 0.0 && v <= hi {
-        Ok(())
-    } else {
-        Err(SimError::invalid(
-            key,
-            v,
-            format!("0 < value <= {hi} {unit}"),
-        ))
-    }
-}
-
 /// Runs the stroke test.
 pub fn run(a: &DamperArgs) -> SimResult<()> {
     let mut cfg: DamperConfig = match &a.scenario {
@@ -86,48 +63,11 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
         },
     };
     if let Some(m) = &a.model {
-        cfg.model = parse_model(m)?;
+        cfg.model = damper_model_named(m)?;
     }
     validate_damper("damper", &cfg)?;
-    positive("--amplitude", a.amplitude, 1.0, "m")?;
-    positive("--frequency", a.frequency, 1000.0, "Hz")?;
-    if a.cycles == 0 || a.cycles > 10_000 {
-        return Err(SimError::invalid(
-            "--cycles",
-            a.cycles,
-            "1 <= value <= 10000",
-        ));
-    }
     let damper = Damper::from_config(&cfg);
-    let current = match (a.current, a.voltage, &damper.kind) {
-        (_, Some(v), DamperKind::BoucWen(bw)) => {
-            if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
-                return Err(SimError::invalid("--voltage", v, "0 <= value <= 100 V"));
-            }
-            if bw.driver_gain <= 0.0 {
-                return Err(SimError::invalid(
-                    "damper.driver_gain",
-                    bw.driver_gain,
-                    "> 0 to convert --voltage",
-                ));
-            }
-            v / bw.driver_gain
-        }
-        (_, Some(v), _) => {
-            return Err(SimError::invalid(
-                "--voltage",
-                v,
-                "only with --model bouc-wen; use --current for the others",
-            ))
-        }
-        (Some(i), None, _) => {
-            if !(i.is_finite() && (0.0..=100.0).contains(&i)) {
-                return Err(SimError::invalid("--current", i, "0 <= value <= 100 A"));
-            }
-            i
-        }
-        (None, None, _) => 0.0,
-    };
+    let current = rig_current(&damper, a.current, a.voltage)?;
     let test = StrokeTest {
         amplitude: a.amplitude,
         frequency: a.frequency,
@@ -135,6 +75,7 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
         current,
         points_per_cycle: 400,
     };
+    test.check()?;
     if !a.currents.is_empty() {
         let mut csv = String::from("current,t,x,v,F\n");
         let mut rows = vec![];

@@ -2,8 +2,8 @@
 //! stepped-sine runs of the full model.
 
 use super::files::{load_scenario, write_file};
-use crate::sim::error::{SimError, SimResult};
-use crate::sim::frf::{linear_frf, nonlinear_frf, Input};
+use crate::sim::error::SimResult;
+use crate::sim::frf::{linear_frf, log_frequencies, nonlinear_frf, Input};
 use clap::Args;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -49,26 +49,7 @@ pub struct FrfArgs {
 pub fn run(a: &FrfArgs) -> SimResult<()> {
     let (s, origin) = load_scenario(&a.scenario, &a.set)?;
     let input = Input::parse(&a.input)?;
-    if !(a.fmin.is_finite() && a.fmin > 0.0 && a.fmax > a.fmin && a.fmax <= 1000.0) {
-        return Err(SimError::invalid(
-            "--fmin/--fmax",
-            format!("{} / {}", a.fmin, a.fmax),
-            "0 < fmin < fmax <= 1000 Hz",
-        ));
-    }
-    if !(2..=10_000).contains(&a.points) {
-        return Err(SimError::invalid("--points", a.points, "2 to 10000"));
-    }
-    if !(a.amplitude.is_finite() && a.amplitude > 0.0 && a.amplitude <= 0.1) {
-        return Err(SimError::invalid(
-            "--amplitude",
-            a.amplitude,
-            "0 < value <= 0.1",
-        ));
-    }
-    let fs: Vec<f64> = (0..a.points)
-        .map(|k| a.fmin * (a.fmax / a.fmin).powf(k as f64 / (a.points - 1) as f64))
-        .collect();
+    let fs = log_frequencies(a.fmin, a.fmax, a.points)?;
     let read = |p: &str| origin.read(p);
     let points = if a.nonlinear {
         nonlinear_frf(&s, input, &a.output, &fs, a.amplitude, &read)?

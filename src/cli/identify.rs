@@ -2,9 +2,8 @@
 
 use super::files::load_scenario;
 use super::table::{format_table, num};
-use crate::sim::arm::ArmModel;
 use crate::sim::error::{SimError, SimResult};
-use crate::sim::identify::identify;
+use crate::sim::identify::{identify, joint_a_equivalent, JointEquivalent};
 use crate::sim::table_csv::parse_numeric_csv;
 use clap::Args;
 
@@ -52,23 +51,16 @@ pub fn run(a: &IdentifyArgs) -> SimResult<()> {
         },
         e => e,
     })?;
-    // joint A with the elbow locked: inertia M11 about A; c1 = M11 w^2, b1 = 2 zeta M11 w
     let equivalent = match &a.scenario {
-        Some(s) => {
-            let (sc, _) = load_scenario(s, &[])?;
-            let arm = ArmModel::from_config(&sc.arm, [0.0, 0.0]);
-            let m11 = arm.mass_matrix(0.0)[0];
-            let w = std::f64::consts::TAU * id.natural_frequency_hz;
-            Some((m11 * w * w, 2.0 * id.zeta_envelope * m11 * w, m11))
-        }
+        Some(s) => Some(joint_a_equivalent(&load_scenario(s, &[])?.0.arm, &id)),
         None => None,
     };
     if a.json {
         let mut v = serde_json::to_value(&id).unwrap_or_default();
-        if let Some((c, b, m)) = equivalent {
-            v["equivalent_c1_N_m_per_rad"] = c.into();
-            v["equivalent_b1_N_m_s_per_rad"] = b.into();
-            v["inertia_about_A_kg_m2"] = m.into();
+        if let (Some(e), Some(obj)) = (equivalent, v.as_object_mut()) {
+            if let Ok(serde_json::Value::Object(extra)) = serde_json::to_value(e) {
+                obj.extend(extra);
+            }
         }
         println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
         return Ok(());
@@ -104,7 +96,12 @@ pub fn run(a: &IdentifyArgs) -> SimResult<()> {
             String::new(),
         ),
     ];
-    if let Some((c, b, m)) = equivalent {
+    if let Some(JointEquivalent {
+        c1: c,
+        b1: b,
+        inertia: m,
+    }) = equivalent
+    {
         rows.push((
             "equivalent c1".into(),
             num(c),

@@ -1,7 +1,7 @@
 //! The `mrarm` command line: batch runs, damper characterisation, preset listing.
 
 mod damper;
-mod files;
+pub mod files;
 mod fluid;
 mod frf;
 mod identify;

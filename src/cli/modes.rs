@@ -2,7 +2,7 @@
 
 use super::files::load_scenario;
 use crate::sim::error::SimResult;
-use crate::sim::linear::{equivalent_damping, linear_model, linearize, modes};
+use crate::sim::linear::{linear_model, linearize, modes, scenario_equivalent_damping};
 use clap::Args;
 
 /// Arguments of `mrarm modes`.
@@ -31,23 +31,7 @@ pub fn run(a: &ModesArgs) -> SimResult<()> {
     let lin = linearize(&model);
     let ms = modes(&lin);
     let quarter = s.model == crate::sim::scenario::ModelKind::QuarterCar;
-    let (d1, d2) = if quarter {
-        (&s.quarter_car.damper, &s.quarter_car.damper)
-    } else {
-        (&s.damper1, &s.damper2)
-    };
-    let c_eq = [
-        equivalent_damping(
-            &crate::sim::damper::Damper::from_config(d1),
-            a.velocity,
-            s.control.current1,
-        ),
-        equivalent_damping(
-            &crate::sim::damper::Damper::from_config(d2),
-            a.velocity,
-            s.control.current2,
-        ),
-    ];
+    let c_eq = scenario_equivalent_damping(&s, a.velocity);
     if a.json {
         let v = serde_json::json!({
             "coordinates": lin.names,

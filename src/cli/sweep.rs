@@ -2,10 +2,9 @@
 
 use super::files::{load_scenario, write_file};
 use crate::sim::error::SimResult;
-use crate::sim::sweep::{grid, metric, run_point, Axis};
+use crate::sim::sweep::{grid, metric, point_overrides, run_points, Axis};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -36,9 +35,9 @@ pub fn run(a: &SweepArgs) -> SimResult<()> {
         .collect::<SimResult<_>>()?;
     let points = grid(&axes);
     // check every point's scenario and the metric names before the long work starts
-    for p in &points {
-        let o: Vec<String> = p.iter().map(|(k, v)| format!("{k}={v:?}")).collect();
-        base.with_overrides(&o)?;
+    let overrides: Vec<Vec<String>> = points.iter().map(|p| point_overrides(p)).collect();
+    for o in &overrides {
+        base.with_overrides(o)?;
     }
     for m in &a.metric {
         metric(&Default::default(), m)?;
@@ -54,15 +53,7 @@ pub fn run(a: &SweepArgs) -> SimResult<()> {
         ProgressBar::hidden()
     };
     let read = |p: &str| origin.read(p);
-    let results: Vec<SimResult<Vec<f64>>> = points
-        .par_iter()
-        .map(|p| {
-            let s = run_point(&base, p, &read);
-            bar.inc(1);
-            let s = s?;
-            a.metric.iter().map(|m| metric(&s, m)).collect()
-        })
-        .collect();
+    let results = run_points(&base, &overrides, &a.metric, &read, &|| bar.inc(1));
     bar.finish_and_clear();
     let mut csv = axes
         .iter()

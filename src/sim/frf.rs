@@ -95,6 +95,23 @@ fn output_row(model: &Model, names: &[String], output: &str) -> SimResult<Vec<f6
     Ok(c)
 }
 
+/// `points` frequencies from `fmin` to `fmax` [Hz], evenly spaced on a log scale.
+pub fn log_frequencies(fmin: f64, fmax: f64, points: usize) -> SimResult<Vec<f64>> {
+    if !(fmin.is_finite() && fmin > 0.0 && fmax > fmin && fmax <= 1000.0) {
+        return Err(SimError::invalid(
+            "--fmin/--fmax",
+            format!("{fmin} / {fmax}"),
+            "0 < fmin < fmax <= 1000 Hz",
+        ));
+    }
+    if !(2..=10_000).contains(&points) {
+        return Err(SimError::invalid("--points", points, "2 to 10000"));
+    }
+    Ok((0..points)
+        .map(|k| fmin * (fmax / fmin).powf(k as f64 / (points - 1) as f64))
+        .collect())
+}
+
 /// The linear frequency response at the frequencies `fs` [Hz].
 pub fn linear_frf(
     s: &Scenario,
@@ -226,6 +243,13 @@ pub fn nonlinear_frf(
 ) -> SimResult<Vec<FrfPoint>> {
     if !OUTPUTS.contains(&output) {
         return Err(SimError::invalid("--output", output, OUTPUTS.join(", ")));
+    }
+    if !(amplitude.is_finite() && amplitude > 0.0 && amplitude <= 0.1) {
+        return Err(SimError::invalid(
+            "--amplitude",
+            amplitude,
+            "0 < value <= 0.1",
+        ));
     }
     let mut out = vec![];
     for &f in fs {

@@ -29,6 +29,33 @@ pub struct Identified {
     pub peaks: usize,
 }
 
+/// The joint-A stiffness and resistance of an arm with its elbow locked that would give an
+/// identified frequency and damping: `c1 = M11 w^2`, `b1 = 2 zeta M11 w` with `M11` the inertia
+/// about A and `w = 2 pi f_n`.
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct JointEquivalent {
+    /// Equivalent joint-A stiffness [N m/rad].
+    #[serde(rename = "equivalent_c1_N_m_per_rad")]
+    pub c1: f64,
+    /// Equivalent joint-A resistance [N m s/rad].
+    #[serde(rename = "equivalent_b1_N_m_s_per_rad")]
+    pub b1: f64,
+    /// Inertia of the arm about A with the elbow locked [kg m^2].
+    #[serde(rename = "inertia_about_A_kg_m2")]
+    pub inertia: f64,
+}
+
+/// The [`JointEquivalent`] of `arm` for an identified oscillation (envelope-fit damping).
+pub fn joint_a_equivalent(arm: &crate::sim::scenario::Arm, id: &Identified) -> JointEquivalent {
+    let m11 = crate::sim::arm::ArmModel::from_config(arm, [0.0, 0.0]).mass_matrix(0.0)[0];
+    let w = std::f64::consts::TAU * id.natural_frequency_hz;
+    JointEquivalent {
+        c1: m11 * w * w,
+        b1: 2.0 * id.zeta_envelope * m11 * w,
+        inertia: m11,
+    }
+}
+
 /// Identifies the dominant oscillation of `x` sampled at times `t` (uniform spacing).
 pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
     let n = x.len();
@@ -40,7 +67,8 @@ pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
         });
     }
     let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
-    if !(dt > 0.0)
+    if dt.is_nan()
+        || dt <= 0.0
         || t.windows(2)
             .any(|w| ((w[1] - w[0]) - dt).abs() > 1e-6 * dt.max(1e-12) + 1e-9)
     {

@@ -28,6 +28,20 @@ pub fn equivalent_damping(d: &Damper, v: f64, i: f64) -> f64 {
     sum * std::f64::consts::TAU / n as f64 / (std::f64::consts::PI * v)
 }
 
+/// The equivalent viscous coefficients [N s/m] of a scenario's two dampers (for the quarter car
+/// its suspension damper, twice) at rod-speed amplitude `v` [m/s] and the scenario's currents.
+pub fn scenario_equivalent_damping(s: &Scenario, v: f64) -> [f64; 2] {
+    let (d1, d2) = if s.model == crate::sim::scenario::ModelKind::QuarterCar {
+        (&s.quarter_car.damper, &s.quarter_car.damper)
+    } else {
+        (&s.damper1, &s.damper2)
+    };
+    [
+        equivalent_damping(&Damper::from_config(d1), v, s.control.current1),
+        equivalent_damping(&Damper::from_config(d2), v, s.control.current2),
+    ]
+}
+
 fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
     DamperConfig {
         model: if c > 0.0 {

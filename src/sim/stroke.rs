@@ -2,6 +2,8 @@
 //! (MODEL.md section 10, "Damper characterisation"; Spencer et al. 1997 test conditions).
 
 use crate::sim::damper::{Damper, DamperKind, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
+use crate::sim::error::{SimError, SimResult};
+use crate::sim::scenario::DamperModel;
 
 /// Conditions of a stroke test.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,6 +18,79 @@ pub struct StrokeTest {
     pub current: f64,
     /// Output points per cycle.
     pub points_per_cycle: u32,
+}
+
+impl StrokeTest {
+    /// Checks the amplitude (0 < A <= 1 m), the frequency (0 < f <= 1000 Hz) and the cycles
+    /// (1 to 10000); the keys in errors are the command line's.
+    pub fn check(&self) -> SimResult<()> {
+        positive("--amplitude", self.amplitude, 1.0, "m")?;
+        positive("--frequency", self.frequency, 1000.0, "Hz")?;
+        if self.cycles == 0 || self.cycles > 10_000 {
+            return Err(SimError::invalid(
+                "--cycles",
+                self.cycles,
+                "1 <= value <= 10000",
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn positive(key: &str, v: f64, hi: f64, unit: &str) -> SimResult<()> {
+    if v.is_finite() && v > 0.0 && v <= hi {
+        Ok(())
+    } else {
+        Err(SimError::invalid(
+            key,
+            v,
+            format!("0 < value <= {hi} {unit}"),
+        ))
+    }
+}
+
+/// A damper model by its scenario name: bingham, bouc-wen, maxwell, viscous or none.
+pub fn damper_model_named(name: &str) -> SimResult<DamperModel> {
+    let v = toml::Value::String(name.to_string());
+    serde::Deserialize::deserialize(v).map_err(|_| {
+        SimError::invalid(
+            "--model",
+            format!("\"{name}\""),
+            "one of bingham, bouc-wen, maxwell, viscous, none",
+        )
+    })
+}
+
+/// The coil current [A] of a rig test, given as a current [A] or, for a Bouc-Wen damper, as a
+/// command voltage [V] (converted with its driver gain); neither gives 0 A.
+pub fn rig_current(damper: &Damper, current: Option<f64>, voltage: Option<f64>) -> SimResult<f64> {
+    match (current, voltage, &damper.kind) {
+        (_, Some(v), DamperKind::BoucWen(bw)) => {
+            if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
+                return Err(SimError::invalid("--voltage", v, "0 <= value <= 100 V"));
+            }
+            if bw.driver_gain <= 0.0 {
+                return Err(SimError::invalid(
+                    "damper.driver_gain",
+                    bw.driver_gain,
+                    "> 0 to convert --voltage",
+                ));
+            }
+            Ok(v / bw.driver_gain)
+        }
+        (_, Some(v), _) => Err(SimError::invalid(
+            "--voltage",
+            v,
+            "only with --model bouc-wen; use --current for the others",
+        )),
+        (Some(i), None, _) => {
+            if !(i.is_finite() && (0.0..=100.0).contains(&i)) {
+                return Err(SimError::invalid("--current", i, "0 <= value <= 100 A"));
+            }
+            Ok(i)
+        }
+        (None, None, _) => Ok(0.0),
+    }
 }
 
 /// One output point of a stroke test.

@@ -77,11 +77,42 @@ pub fn grid(axes: &[Axis]) -> Vec<Vec<(String, f64)>> {
     points
 }
 
+/// The `KEY=VALUE` overrides of one grid point.
+pub fn point_overrides(point: &[(String, f64)]) -> Vec<String> {
+    point.iter().map(|(k, v)| format!("{k}={v:?}")).collect()
+}
+
 /// Runs one grid point of `base` and returns its summary.
 pub fn run_point(base: &Scenario, point: &[(String, f64)], read: ReadFile) -> SimResult<Summary> {
-    let overrides: Vec<String> = point.iter().map(|(k, v)| format!("{k}={v:?}")).collect();
-    let s = base.with_overrides(&overrides)?;
+    run_overrides(base, &point_overrides(point), read)
+}
+
+/// Runs `base` with `KEY=VALUE` overrides and returns its summary.
+pub fn run_overrides(base: &Scenario, overrides: &[String], read: ReadFile) -> SimResult<Summary> {
+    let s = base.with_overrides(overrides)?;
     Ok(run(Model::build(&s, read)?, false, &mut |_| {})?.summary)
+}
+
+/// Runs many points (each a list of `KEY=VALUE` overrides of `base`) in parallel on all cores
+/// and returns each point's `metrics`, in the points' order; `on_done` is called after each run.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_points(
+    base: &Scenario,
+    points: &[Vec<String>],
+    metrics: &[String],
+    read: &(dyn Fn(&str) -> SimResult<String> + Sync),
+    on_done: &(dyn Fn() + Sync),
+) -> Vec<SimResult<Vec<f64>>> {
+    use rayon::prelude::*;
+    points
+        .par_iter()
+        .map(|p| {
+            let s = run_overrides(base, p, read);
+            on_done();
+            let s = s?;
+            metrics.iter().map(|m| metric(&s, m)).collect()
+        })
+        .collect()
 }
 
 /// A metric of a summary by its JSON name (`rms_dC`, `F_zef`, ...).
