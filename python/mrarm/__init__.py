@@ -125,21 +125,31 @@ def presets() -> List[Dict[str, str]]:
     return [{"name": n, "description": d} for n, d in _core.presets()]
 
 
-def grid_points(grid: Mapping[str, Sequence[Any]]) -> List[Dict[str, Any]]:
+def grid_points(grid: Mapping[Any, Sequence[Any]]) -> List[Dict[str, Any]]:
     """The full grid of ``grid`` (key -> values), the last key varying fastest, as
-    ``mrarm sweep`` orders it."""
+    ``mrarm sweep`` orders it. A tuple of keys is one linked axis whose values are tuples, e.g.
+    ``{("control.current1", "control.current2"): [(0, 0), (1, 1), (2, 2)]}``."""
     if not isinstance(grid, Mapping) or not grid:
         raise TypeError("grid must be a non-empty dict of key -> list of values")
-    names = list(grid)
     axes = []
-    for k in names:
-        values = grid[k]
+    for k, values in grid.items():
+        names = list(k) if isinstance(k, tuple) else [k]
+        if not names or not all(isinstance(n, str) for n in names):
+            raise TypeError(f"grid key {k!r}: expected a scenario key or a tuple of keys")
         if isinstance(values, (str, bytes)) or not isinstance(values, (Sequence, np.ndarray)):
             raise TypeError(f"grid[{k!r}] must be a list of values")
         if len(values) == 0:
             raise ScenarioError(f"invalid value for `{k}`: [] (allowed: at least one value)")
-        axes.append([v.item() if isinstance(v, np.generic) else v for v in values])
-    return [dict(zip(names, combo)) for combo in itertools.product(*axes)]
+        axis = []
+        for v in values:
+            vs = list(v) if isinstance(k, tuple) else [v]
+            if len(vs) != len(names):
+                raise ScenarioError(
+                    f"invalid value for `{k}`: {v!r} (allowed: a tuple of {len(names)} values)"
+                )
+            axis.append([(n, x.item() if isinstance(x, np.generic) else x) for n, x in zip(names, vs)])
+        axes.append(axis)
+    return [dict(pair for part in combo for pair in part) for combo in itertools.product(*axes)]
 
 
 def _metric_list(metrics: Union[str, Sequence[str]]) -> List[str]:
@@ -165,7 +175,7 @@ def _run_chunk(
 
 def sweep(
     scenario: Scenario,
-    grid: Mapping[str, Sequence[Any]],
+    grid: Mapping[Any, Sequence[Any]],
     metrics: Union[str, Sequence[str]],
     overrides: Optional[Mapping[str, Any]] = None,
     client: Any = None,
@@ -175,7 +185,8 @@ def sweep(
 
     Args:
         scenario: a preset name, a TOML file or TOML text.
-        grid: key -> list of values, crossed as a full grid (the last key varying fastest).
+        grid: key -> list of values, crossed as a full grid (the last key varying fastest); a
+            tuple of keys with tuples of values is one linked axis (see :func:`grid_points`).
         metrics: summary names (``"rms_dC"``, ``"F_zef"``, ...), a list or comma-separated.
         overrides: keys set on every point before the grid's.
         client: ``None`` runs on the core's thread pool, on every core of this machine; a

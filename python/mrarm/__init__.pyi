@@ -1,7 +1,7 @@
 """Type hints of the mrarm Python package (see docs/python.md)."""
 
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -47,12 +47,17 @@ def keys() -> List[Dict[str, Any]]:
 def presets() -> List[Dict[str, str]]:
     """The presets, as ``mrarm presets``: dicts with ``name`` and ``description``."""
 
-def grid_points(grid: Mapping[str, Sequence[Value]]) -> List[Dict[str, Value]]:
-    """The full grid (key -> values) as one dict per point, the last key varying fastest."""
+Grid = Mapping[Union[str, Tuple[str, ...]], Sequence[Any]]
+"""key -> values; a tuple of keys with tuples of values is one linked axis."""
+
+def grid_points(grid: Grid) -> List[Dict[str, Value]]:
+    """The full grid (key -> values) as one dict per point, the last key varying fastest; a
+    tuple of keys, e.g. ``("control.current1", "control.current2")``, with tuples of values
+    is one linked axis."""
 
 def sweep(
     scenario: Scenario,
-    grid: Mapping[str, Sequence[Value]],
+    grid: Grid,
     metrics: Union[str, Sequence[str]],
     overrides: Optional[Mapping[str, Value]] = None,
     client: Any = None,

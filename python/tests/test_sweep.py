@@ -43,6 +43,21 @@ def test_grid_order_is_the_command_lines():
     pts = mrarm.grid_points({"a": [1, 2], "b": ["x", "y", "z"]})
     assert pts == [{"a": 1, "b": "x"}, {"a": 1, "b": "y"}, {"a": 1, "b": "z"},
                    {"a": 2, "b": "x"}, {"a": 2, "b": "y"}, {"a": 2, "b": "z"}]
+    linked = mrarm.grid_points({"h": [1, 2], ("i1", "i2"): [(0, 0), (1, 2)]})
+    assert linked == [{"h": 1, "i1": 0, "i2": 0}, {"h": 1, "i1": 1, "i2": 2},
+                      {"h": 2, "i1": 0, "i2": 0}, {"h": 2, "i1": 1, "i2": 2}]
+    with pytest.raises(mrarm.ScenarioError, match="a tuple of 2 values"):
+        mrarm.grid_points({("i1", "i2"): [(0, 0), (1,)]})
+
+
+def test_a_linked_axis_sets_both_keys():
+    rows = mrarm.sweep("default", {("control.current1", "control.current2"): [(0.5, 0.5), (2.0, 2.0)],
+                                   "sim.duration": [2.0]}, "rms_dC")
+    for row in rows:
+        i = row["control.current1"]
+        assert row["rms_dC"] == mrarm.simulate(
+            "default", {"control.current1": i, "control.current2": i, "sim.duration": 2.0}
+        ).summary["rms_dC"]
 
 
 def test_cli_thread_pool_and_dask_are_identical(cli, tmp_path, dask_client):
