@@ -20,6 +20,7 @@ use pyo3::create_exception;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyString};
+use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 create_exception!(
@@ -147,8 +148,7 @@ fn simulate<'py>(
     Ok((summary, names, rows, column_bytes(py, &columns)))
 }
 
-/// Checks a sweep before it starts: the scenario, every point's overrides and the metric names.
-/// Returns the points as override lists.
+/// Checks a sweep before it starts: the scenario, the metric names and every point's overrides.
 #[pyfunction]
 #[pyo3(signature = (scenario, points, metrics, overrides=None, source=None))]
 fn check_points(
@@ -166,13 +166,17 @@ fn check_points(
         .collect::<PyResult<Vec<_>>>()?;
     py.detach(|| -> SimResult<()> {
         let (base, _) = load(scenario, source, &o)?;
-        for p in &points {
-            base.with_overrides(p)?;
-        }
         for m in &metrics {
             metric(&Default::default(), m)?;
         }
-        Ok(())
+        // on every core; the first bad point in grid order is the one reported
+        match points
+            .par_iter()
+            .find_map_first(|p| base.with_overrides(p).err())
+        {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
     })
     .map_err(py_err)
 }

@@ -97,6 +97,15 @@ def test_a_scenario_file_travels_to_the_workers(tmp_path, dask_client):
     assert rows == mrarm.sweep(str(path), {"control.current1": [0.0, 2.0]}, "rms_dC")
 
 
+def test_an_error_on_a_worker_is_a_scenario_error(dask_client):
+    # a point the client did not check (sent straight to a worker) fails there with the core's
+    # message, and comes back as mrarm.ScenarioError
+    f = dask_client.submit(mrarm._run_chunk, "default", None, [{"terrain.height": -1.0}],
+                           ["rms_dC"], None, pure=False)
+    with pytest.raises(mrarm.ScenarioError, match="terrain.height"):
+        f.result()
+
+
 def test_prescribed_motion_has_no_track_load_metric():
     rows = mrarm.sweep("measured-motion", {"control.current1": [0.0, 1.0]}, ["F_zef", "rms_dC"])
     assert all(np.isnan(r["F_zef"]) for r in rows)
