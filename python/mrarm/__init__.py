@@ -125,10 +125,8 @@ def presets() -> List[Dict[str, str]]:
     return [{"name": n, "description": d} for n, d in _core.presets()]
 
 
-def grid_points(grid: Mapping[Any, Sequence[Any]]) -> List[Dict[str, Any]]:
-    """The full grid of ``grid`` (key -> values), the last key varying fastest, as
-    ``mrarm sweep`` orders it. A tuple of keys is one linked axis whose values are tuples, e.g.
-    ``{("control.current1", "control.current2"): [(0, 0), (1, 1), (2, 2)]}``."""
+def _axes(grid: Mapping[Any, Sequence[Any]]) -> List[List[List[Any]]]:
+    """Each axis as its list of values, each value a list of (key, value) pairs."""
     if not isinstance(grid, Mapping) or not grid:
         raise TypeError("grid must be a non-empty dict of key -> list of values")
     axes = []
@@ -149,7 +147,27 @@ def grid_points(grid: Mapping[Any, Sequence[Any]]) -> List[Dict[str, Any]]:
                 )
             axis.append([(n, x.item() if isinstance(x, np.generic) else x) for n, x in zip(names, vs)])
         axes.append(axis)
-    return [dict(pair for part in combo for pair in part) for combo in itertools.product(*axes)]
+    return axes
+
+
+def grid_points(grid: Mapping[Any, Sequence[Any]]) -> List[Dict[str, Any]]:
+    """The full grid of ``grid`` (key -> values), the last key varying fastest, as
+    ``mrarm sweep`` orders it. A tuple of keys is one linked axis whose values are tuples, e.g.
+    ``{("control.current1", "control.current2"): [(0, 0), (1, 1), (2, 2)]}``."""
+    return [dict(pair for part in combo for pair in part) for combo in itertools.product(*_axes(grid))]
+
+
+def _probe_points(grid: Mapping[Any, Sequence[Any]]) -> List[Dict[str, Any]]:
+    """One point per value of each axis (the other axes at their first value): what the client
+    checks before a distributed sweep; the workers check every point."""
+    axes = _axes(grid)
+    probes = []
+    for k, axis in enumerate(axes):
+        for value in axis:
+            parts = [a[0] for a in axes]
+            parts[k] = value
+            probes.append(dict(pair for part in parts for pair in part))
+    return probes
 
 
 def _metric_list(metrics: Union[str, Sequence[str]]) -> List[str]:
@@ -199,17 +217,19 @@ def sweep(
         (``nan`` where a metric does not apply, e.g. ``F_zef`` with prescribed motion).
 
     Raises:
-        ScenarioError: before any run, when the scenario, a point or a metric name is refused;
-        or when a run fails (it names the key, or the time it diverged).
+        ScenarioError: before any run, when the scenario, a point or a metric name is refused
+        (on Dask the client checks each axis value, the workers every point); or when a run
+        fails (it names the key, or the time it diverged).
     """
     text, source = _portable(scenario)
     points = grid_points(grid)
     metrics = _metric_list(metrics)
     overrides = _overrides(overrides)
-    _core.check_points(text, points, metrics, overrides, source)
     if client is None:
+        _core.check_points(text, points, metrics, overrides, source)
         values = _core.run_points(text, points, metrics, overrides, source, True)
     else:
+        _core.check_points(text, _probe_points(grid), metrics, overrides, source)
         values = _on_dask(client, text, source, points, metrics, overrides, chunk_size)
     return [dict(p, **dict(zip(metrics, v))) for p, v in zip(points, values)]
 
@@ -225,8 +245,13 @@ def _on_dask(client, text, source, points, metrics, overrides, chunk_size):
         client.submit(_run_chunk, text, source, chunk, metrics, overrides, pure=False)
         for chunk in chunks
     ]
+    try:
+        parts = client.gather(futures)
+    except BaseException:
+        client.cancel(futures)
+        raise
     values: List[List[float]] = []
-    for part in client.gather(futures):
+    for part in parts:
         values.extend(part)
     return values
 

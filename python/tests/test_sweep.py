@@ -106,6 +106,15 @@ def test_an_error_on_a_worker_is_a_scenario_error(dask_client):
         f.result()
 
 
+def test_a_bad_combination_fails_on_the_workers(dask_client):
+    # each value is fine alone; a 6 cm step is a wall for 5 cm wheels, which the workers find
+    grid = {"terrain.height": [0.02, 0.06], "chassis.wheel_radius": [0.07, 0.05],
+            "sim.duration": [1.0]}
+    for client in (dask_client, None):
+        with pytest.raises(mrarm.ScenarioError, match="terrain.height`: 0.06 .*wheel_radius"):
+            mrarm.sweep("default", grid, "rms_dC", client=client)
+
+
 def test_prescribed_motion_has_no_track_load_metric():
     rows = mrarm.sweep("measured-motion", {"control.current1": [0.0, 1.0]}, ["F_zef", "rms_dC"])
     assert all(np.isnan(r["F_zef"]) for r in rows)
