@@ -112,12 +112,13 @@ def simulate(scenario: Scenario, overrides: Optional[Mapping[str, Any]] = None) 
 
 
 def keys() -> List[Dict[str, Any]]:
-    """Every scenario key of the parameter registry, as dicts (``key``, ``unit``, ``default``,
-    ``min``, ``max``, ``choices``, ``doc``)."""
-    registry = getattr(_core, "keys", None)
-    if registry is None:
-        raise NotImplementedError("this build of mrarm has no parameter registry")
-    return json.loads(registry())
+    """Every scenario key of the parameter registry, in the order of a scenario file, as
+    ``mrarm keys --json`` gives them: dicts with ``key``, ``group``, ``unit``, ``kind``
+    (number, integer, choice, text, path, list), ``default``, ``min`` and ``max`` (``None`` where
+    unbounded), ``min_open`` and ``max_open`` (whether the bound itself is excluded),
+    ``choices``, ``models`` (the damper or plant models the key applies to), ``doc`` and ``ui``
+    (the app's slider range)."""
+    return json.loads(_core.keys())
 
 
 def presets() -> List[Dict[str, str]]:

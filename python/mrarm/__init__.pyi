@@ -41,8 +41,9 @@ def simulate(scenario: Scenario, overrides: Optional[Mapping[str, Value]] = None
     Raises ScenarioError for an unknown preset or key, a refused value, or a diverging run."""
 
 def keys() -> List[Dict[str, Any]]:
-    """Every scenario key of the parameter registry: dicts with ``key``, ``unit``, ``default``,
-    ``min``, ``max``, ``choices`` and ``doc``."""
+    """Every scenario key of the parameter registry, as ``mrarm keys --json``: dicts with
+    ``key``, ``group``, ``unit``, ``kind``, ``default``, ``min``, ``max`` (``None`` where
+    unbounded), ``min_open``, ``max_open``, ``choices``, ``models``, ``doc`` and ``ui``."""
 
 def presets() -> List[Dict[str, str]]:
     """The presets, as ``mrarm presets``: dicts with ``name`` and ``description``."""

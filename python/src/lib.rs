@@ -383,6 +383,12 @@ fn identify(
     .map_err(py_err)
 }
 
+/// Every scenario key of the parameter registry as a JSON array (as `mrarm keys --json`).
+#[pyfunction]
+fn keys() -> String {
+    mrarm::sim::registry::to_json().to_string()
+}
+
 /// The presets: `(name, one-line description)`.
 #[pyfunction]
 fn presets() -> Vec<(String, String)> {
@@ -409,5 +415,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(damper_loop, m)?)?;
     m.add_function(wrap_pyfunction!(identify, m)?)?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
+    m.add_function(wrap_pyfunction!(keys, m)?)?;
     Ok(())
 }

@@ -19,6 +19,19 @@ def test_presets_are_the_command_lines(cli):
     assert len(PRESETS) >= 7
 
 
+def test_keys_are_the_registrys(cli):
+    keys = mrarm.keys()
+    assert keys == json.loads(cli("keys", "--json").stdout)
+    by_key = {k["key"]: k for k in keys}
+    h = by_key["terrain.height"]
+    assert h["unit"] == "m" and h["kind"] == "number" and h["max"] == 0.5
+    assert set(by_key["damper1.model"]["choices"]) >= {"bingham", "bouc-wen", "maxwell", "viscous", "none"}
+    assert all(k["doc"] for k in keys)
+    # the registry's bounds are the ones the core enforces
+    with pytest.raises(mrarm.ScenarioError, match="terrain.height"):
+        mrarm.simulate("default", {"terrain.height": h["max"] * 1.01})
+
+
 def assert_same_run(result, csv_path, summary_path):
     expected = read_csv(csv_path)
     assert list(result.columns) == list(expected), "column names or order differ"

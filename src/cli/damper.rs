@@ -58,15 +58,15 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
             }
         }
         None => DamperConfig {
-            model: DamperModel::BoucWen,
+            damper: Damper::of(DamperModel::BoucWen),
             ..DamperConfig::default()
         },
     };
     if let Some(m) = &a.model {
-        cfg.model = damper_model_named(m)?;
+        cfg.damper.kind = cfg.damper.kind.switched_to(damper_model_named(m)?);
     }
     validate_damper("damper", &cfg)?;
-    let damper = Damper::from_config(&cfg);
+    let damper = cfg.damper.clone();
     let current = rig_current(&damper, a.current, a.voltage)?;
     let test = StrokeTest {
         amplitude: a.amplitude,
@@ -133,10 +133,7 @@ fn loop_table(cfg: &DamperConfig, t: &StrokeTest, points: &[StrokePoint]) -> Str
     let work = last[last.len() - 1].work - last[0].work;
     let w = std::f64::consts::TAU * t.frequency;
     let c_eq = work / (std::f64::consts::PI * w * t.amplitude * t.amplitude);
-    let model = serde_json::to_value(cfg.model)
-        .ok()
-        .and_then(|v| v.as_str().map(String::from))
-        .unwrap_or_default();
+    let model = crate::sim::scenario::model_name(cfg.model());
     let rows = vec![
         ("model".to_string(), model, String::new()),
         ("current".into(), num(t.current), "A".into()),
