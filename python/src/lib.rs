@@ -319,15 +319,15 @@ fn damper_loop<'py>(
                     }
                 }
                 None => DamperConfig {
-                    model: DamperModel::BoucWen,
+                    damper: Damper::of(DamperModel::BoucWen),
                     ..DamperConfig::default()
                 },
             };
             if let Some(m) = model {
-                cfg.model = damper_model_named(m)?;
+                cfg.damper.kind = cfg.damper.kind.switched_to(damper_model_named(m)?);
             }
             validate_damper("damper", &cfg)?;
-            let d = Damper::from_config(&cfg);
+            let d = cfg.damper.clone();
             let current = rig_current(&d, current, voltage)?;
             let test = StrokeTest {
                 amplitude,

@@ -1,7 +1,7 @@
 """Shared fixtures: the mrarm command line to compare against, and the repository's files.
 
-The command line is `$MRARM_CLI`, else `$CARGO_TARGET_DIR/release/mrarm`, else
-`target/release/mrarm` of the repository (`cargo build --release` builds it)."""
+The command line is `$MRARM_CLI`, else `release/mrarm` in the repository's cargo target
+directory (as `cargo metadata` reports it; `cargo build --release` builds it)."""
 
 import csv
 import json
@@ -19,8 +19,9 @@ REPO = Path(__file__).resolve().parents[2]
 def _cli_path() -> Path:
     if os.environ.get("MRARM_CLI"):
         return Path(os.environ["MRARM_CLI"])
-    target = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
-    return target / "release" / "mrarm"
+    meta = subprocess.run(["cargo", "metadata", "--format-version", "1", "--no-deps"], cwd=REPO,
+                          capture_output=True, text=True, check=True)
+    return Path(json.loads(meta.stdout)["target_directory"]) / "release" / "mrarm"
 
 
 @pytest.fixture(scope="session")
