@@ -12,8 +12,8 @@ use mrarm::sim::linear::scenario_equivalent_damping;
 use mrarm::sim::linear::{linear_model, linearize, modes as linear_modes};
 use mrarm::sim::outputs::Sample;
 use mrarm::sim::scenario::validate::validate_damper;
-use mrarm::sim::scenario::{DamperConfig, DamperModel};
-use mrarm::sim::stroke::{damper_model_named, rig_current, stroke_test, StrokePoint, StrokeTest};
+use mrarm::sim::scenario::{model_name, DamperConfig, DamperModel};
+use mrarm::sim::stroke::{rig_current, stroke_test, StrokePoint, StrokeTest};
 use mrarm::sim::sweep::{metric, run_overrides, run_points as core_run_points};
 use mrarm::sim::{Model, Scenario};
 use pyo3::create_exception;
@@ -103,6 +103,22 @@ fn overrides_of(d: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
         .collect()
 }
 
+/// A damper model by its scenario name (`bouc-wen`, ...), as the command line's `--model`.
+fn damper_model_named(name: &str) -> SimResult<DamperModel> {
+    let names = || DamperModel::ALL.iter().map(|m| model_name(*m));
+    DamperModel::ALL
+        .iter()
+        .find(|m| model_name(**m) == name)
+        .copied()
+        .ok_or_else(|| {
+            SimError::invalid(
+                "model",
+                format!("\"{name}\""),
+                format!("one of {}", names().collect::<Vec<_>>().join(", ")),
+            )
+        })
+}
+
 /// Little-endian f64 bytes of columns laid one after the other.
 fn column_bytes<'py>(py: Python<'py>, columns: &[Vec<f64>]) -> Bound<'py, PyBytes> {
     let mut buf = Vec::with_capacity(columns.iter().map(|c| c.len() * 8).sum());
@@ -129,11 +145,11 @@ fn simulate<'py>(
             let (s, origin) = load(scenario, source, &o)?;
             let model = Model::build(&s, &|p| origin.read(p))?;
             let names = Sample::columns_of(&model);
-            let quarter_car = model.quarter_car.is_some();
+            let table = model.plant.columns(&model);
             let result = mrarm::sim::run(model, true, &mut |_| {})?;
             let mut columns = vec![Vec::with_capacity(result.samples.len()); names.len()];
             for sample in &result.samples {
-                for (c, v) in columns.iter_mut().zip(sample.values_of(quarter_car)) {
+                for (c, v) in columns.iter_mut().zip(sample.values_of(&table)) {
                     c.push(v);
                 }
             }

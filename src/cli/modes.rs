@@ -14,7 +14,7 @@ pub struct ModesArgs {
     #[arg(long)]
     pub fixed_hull: bool,
     /// Rod-speed amplitude at which MR dampers are replaced by equivalent viscous ones [m/s].
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = 0.02)]
     pub velocity: f64,
     /// Print JSON instead of a table.
     #[arg(long)]
@@ -30,7 +30,6 @@ pub fn run(a: &ModesArgs) -> SimResult<()> {
     let model = linear_model(&s, a.velocity, a.fixed_hull, &|p| origin.read(p))?;
     let lin = linearize(&model);
     let ms = modes(&lin);
-    let quarter = s.model == crate::sim::scenario::ModelKind::QuarterCar;
     let c_eq = scenario_equivalent_damping(&s, a.velocity);
     if a.json {
         let v = serde_json::json!({
@@ -46,7 +45,7 @@ pub fn run(a: &ModesArgs) -> SimResult<()> {
         "{} modes of {} ({}); dampers as viscous {:.1} / {:.1} N s/m (equivalent at {} m/s rod speed, currents {} / {} A)",
         ms.len(),
         s.name,
-        if quarter {
+        if !model.plant.has_arm() {
             "two-mass oscillator; overdamped modes are not listed"
         } else if a.fixed_hull {
             "arm on a fixed hull"

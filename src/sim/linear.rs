@@ -30,16 +30,12 @@ pub fn equivalent_damping(d: &Damper, v: f64, i: f64) -> f64 {
 }
 
 /// The equivalent viscous coefficients [N s/m] of a scenario's two dampers (for the quarter car
-/// its suspension damper, twice) at rod-speed amplitude `v` [m/s] and the scenario's currents.
+/// its suspension damper and none) at rod-speed amplitude `v` [m/s] and the scenario's currents.
 pub fn scenario_equivalent_damping(s: &Scenario, v: f64) -> [f64; 2] {
-    let (d1, d2) = if s.model == crate::sim::scenario::ModelKind::QuarterCar {
-        (&s.quarter_car.damper, &s.quarter_car.damper)
-    } else {
-        (&s.damper1, &s.damper2)
-    };
+    let [d1, d2] = crate::sim::plant::Plant::of(s).dampers(s);
     [
-        equivalent_damping(&d1.damper, v, s.control.current1),
-        equivalent_damping(&d2.damper, v, s.control.current2),
+        equivalent_damping(&d1, v, s.control.current1),
+        equivalent_damping(&d2, v, s.control.current2),
     ]
 }
 
@@ -123,29 +119,10 @@ pub struct Linear {
 /// Linearises a model at its initial (equilibrium) state.
 pub fn linearize(model: &Model) -> Linear {
     let lay = model.layout;
-    let mut names = vec![];
-    let mut pos = vec![];
-    let mut vel = vec![];
-    if model.quarter_car.is_some() {
-        names = vec!["z_s".into(), "z_u".into()];
-        pos = vec![lay.arm, lay.arm + 1];
-        vel = vec![lay.arm + 2, lay.arm + 3];
-    } else {
-        if lay.wheels > 0 {
-            names.push("z".into());
-            names.push("theta".into());
-            pos.extend([lay.hull, lay.hull + 1]);
-            vel.extend([lay.hull_rate, lay.hull_rate + 1]);
-            for i in 0..lay.wheels {
-                names.push(format!("z_w{}", i + 1));
-                pos.push(lay.wheel + i);
-                vel.push(lay.wheel_rate + i);
-            }
-        }
-        names.extend(["q1".to_string(), "q2".to_string()]);
-        pos.extend([lay.arm, lay.arm + 1]);
-        vel.extend([lay.arm + 2, lay.arm + 3]);
-    }
+    let dofs = model.plant.dofs(&lay);
+    let names: Vec<String> = dofs.iter().map(|d| d.0.clone()).collect();
+    let pos: Vec<usize> = dofs.iter().map(|d| d.1).collect();
+    let vel: Vec<usize> = dofs.iter().map(|d| d.2).collect();
     let n = pos.len();
     let x0 = model.initial_state();
     let acc = |y: &[f64; MAX_STATES]| {

@@ -3,7 +3,7 @@
 
 use crate::sim::damper::{Damper, DamperKind, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
 use crate::sim::error::{SimError, SimResult};
-use crate::sim::scenario::DamperModel;
+use crate::sim::integrator::rk4_finish_with;
 
 /// Conditions of a stroke test.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,18 +47,6 @@ fn positive(key: &str, v: f64, hi: f64, unit: &str) -> SimResult<()> {
             format!("0 < value <= {hi} {unit}"),
         ))
     }
-}
-
-/// A damper model by its scenario name: bingham, bouc-wen, maxwell, viscous or none.
-pub fn damper_model_named(name: &str) -> SimResult<DamperModel> {
-    let v = toml::Value::String(name.to_string());
-    serde::Deserialize::deserialize(v).map_err(|_| {
-        SimError::invalid(
-            "--model",
-            format!("\"{name}\""),
-            "one of bingham, bouc-wen, maxwell, viscous, none",
-        )
-    })
 }
 
 /// The coil current [A] of a rig test, given as a current [A] or, for a Bouc-Wen damper, as a
@@ -176,16 +164,17 @@ pub fn drive(
         for k in 0..substeps {
             let t = t0 + k as f64 * h;
             force_at(t, &s, &mut ds[0]);
-            for (stage, frac) in [0.5, 0.5, 1.0].into_iter().enumerate() {
-                for m in 0..DAMPER_SLOTS {
-                    tmp[m] = s[m] + frac * h * ds[stage][m];
-                }
-                let (_, rest) = ds.split_at_mut(stage + 1);
-                force_at(t + frac * h, &tmp, &mut rest[0]);
-            }
-            for m in 0..DAMPER_SLOTS {
-                s[m] += h / 6.0 * (ds[0][m] + 2.0 * ds[1][m] + 2.0 * ds[2][m] + ds[3][m]);
-            }
+            rk4_finish_with(
+                &mut s,
+                DAMPER_SLOTS,
+                t,
+                h,
+                &mut ds,
+                &mut tmp,
+                &mut |t, y, dy| {
+                    force_at(t, y, dy);
+                },
+            );
         }
     }
     points

@@ -294,21 +294,12 @@ impl Default for Arm {
 /// ([`crate::sim::damper::bingham::Bingham`], [`crate::sim::damper::bouc_wen::BoucWen`],
 /// [`crate::sim::damper::maxwell::Maxwell`], [`crate::sim::damper::Viscous`]). A key of another
 /// model is an error; `--set damperN.model=...` switches models (see `super::damper_table`).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct DamperConfig {
     /// Where the damper sits.
     pub mount: MountConfig,
     /// The damper itself: force law with its parameters, and heating.
     pub damper: Damper,
-}
-
-impl Default for DamperConfig {
-    fn default() -> Self {
-        DamperConfig {
-            mount: MountConfig::default(),
-            damper: Damper::default(),
-        }
-    }
 }
 
 impl DamperConfig {
@@ -488,6 +479,10 @@ pub struct QuarterCar {
     pub stiffness: f64,
     /// Tyre/track stiffness `k_t` [N/m] (default 2.5e5, range (0, 1e10]).
     pub tyre_stiffness: f64,
+    /// Forward speed over the road [m/s] (default 0.6).
+    pub speed: f64,
+    /// Radius of the wheel that rolls on the road's envelope [m] (default 0.07).
+    pub wheel_radius: f64,
     /// Suspension damper: a damper table as `[damper1]`, mounted straight (stroke = suspension travel).
     pub damper: DamperConfig,
 }
@@ -499,6 +494,8 @@ impl Default for QuarterCar {
             unsprung_mass: 6.0,
             stiffness: 2.5e4,
             tyre_stiffness: 2.5e5,
+            speed: 0.6,
+            wheel_radius: 0.07,
             damper: DamperConfig {
                 damper: Damper {
                     kind: DamperKind::Viscous(Viscous { damping: 600.0 }),
