@@ -30,7 +30,7 @@ def test_scenario_error_is_a_value_error():
     (lambda: mrarm.frf("default", output="nope"), ["--output", "dC_z"]),
     (lambda: mrarm.frf("default", fmin=5, fmax=1), ["--fmin/--fmax"]),
     (lambda: mrarm.frf("default", nonlinear=True, amplitude=1.0), ["--amplitude", "0.1"]),
-    (lambda: mrarm.damper_loop(model="magic"), ["--model", "magic", "bouc-wen"]),
+    (lambda: mrarm.damper_loop(model="magic"), ["`model`", "magic", "bouc-wen"]),
     (lambda: mrarm.damper_loop(model="bingham", voltage=2.0), ["--voltage", "only with"]),
     (lambda: mrarm.damper_loop(current=-1.0), ["--current", "-1"]),
     (lambda: mrarm.damper_loop(cycles=0), ["--cycles", "0"]),
