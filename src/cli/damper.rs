@@ -3,11 +3,11 @@
 use super::choice::ModelArg;
 use super::files::{csv_text, load_scenario, write_file};
 use super::table::{format_table, num};
-use crate::sim::damper::{Damper, DamperKind};
+use crate::sim::damper::Damper;
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::scenario::validate::validate_damper;
 use crate::sim::scenario::{DamperConfig, DamperModel};
-use crate::sim::stroke::{checked_stroke_test, StrokePoint, StrokeTest};
+use crate::sim::stroke::{checked_stroke_test, rig_current, StrokePoint, StrokeTest};
 use clap::Args;
 
 use std::path::PathBuf;
@@ -47,18 +47,6 @@ pub struct DamperArgs {
     pub out: Option<PathBuf>,
 }
 
-fn positive(key: &str, v: f64, hi: f64, unit: &str) -> SimResult<()> {
-    if v.is_finite() && v > 0.0 && v <= hi {
-        Ok(())
-    } else {
-        Err(SimError::invalid(
-            key,
-            v,
-            format!("0 < value <= {hi} {unit}"),
-        ))
-    }
-}
-
 /// Runs the stroke test.
 pub fn run(a: &DamperArgs) -> SimResult<()> {
     let mut cfg: DamperConfig = match &a.scenario {
@@ -79,45 +67,8 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
         cfg.damper.kind = cfg.damper.kind.switched_to(m);
     }
     validate_damper("damper", &cfg)?;
-    positive("--amplitude", a.amplitude, 1.0, "m")?;
-    positive("--frequency", a.frequency, 1000.0, "Hz")?;
-    if a.cycles == 0 || a.cycles > 10_000 {
-        return Err(SimError::invalid(
-            "--cycles",
-            a.cycles,
-            "1 <= value <= 10000",
-        ));
-    }
     let damper = cfg.damper.clone();
-    let current = match (a.current, a.voltage, &damper.kind) {
-        (_, Some(v), DamperKind::BoucWen(bw)) => {
-            if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
-                return Err(SimError::invalid("--voltage", v, "0 <= value <= 100 V"));
-            }
-            if bw.driver_gain <= 0.0 {
-                return Err(SimError::invalid(
-                    "damper.driver_gain",
-                    bw.driver_gain,
-                    "> 0 to convert --voltage",
-                ));
-            }
-            v / bw.driver_gain
-        }
-        (_, Some(v), _) => {
-            return Err(SimError::invalid(
-                "--voltage",
-                v,
-                "only with --model bouc-wen; use --current for the others",
-            ))
-        }
-        (Some(i), None, _) => {
-            if !(i.is_finite() && (0.0..=100.0).contains(&i)) {
-                return Err(SimError::invalid("--current", i, "0 <= value <= 100 A"));
-            }
-            i
-        }
-        (None, None, _) => 0.0,
-    };
+    let current = rig_current(&damper, a.current, a.voltage)?;
     let test = StrokeTest {
         amplitude: a.amplitude,
         frequency: a.frequency,
@@ -125,6 +76,7 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
         current,
         points_per_cycle: 400,
     };
+    test.check()?;
     if !a.currents.is_empty() {
         let mut table = Vec::new();
         let mut rows = vec![];

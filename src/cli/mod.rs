@@ -3,7 +3,7 @@
 mod choice;
 mod damper;
 mod design;
-mod files;
+pub mod files;
 mod fluid;
 mod frf;
 mod identify;

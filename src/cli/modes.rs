@@ -2,7 +2,7 @@
 
 use super::files::load_scenario;
 use crate::sim::error::SimResult;
-use crate::sim::linear::{equivalent_damping, linear_model, linearize, modes};
+use crate::sim::linear::{linear_model, linearize, modes, scenario_equivalent_damping};
 use clap::Args;
 
 /// Arguments of `mrarm modes`.
@@ -30,11 +30,7 @@ pub fn run(a: &ModesArgs) -> SimResult<()> {
     let model = linear_model(&s, a.velocity, a.fixed_hull, &|p| origin.read(p))?;
     let lin = linearize(&model)?;
     let ms = modes(&lin)?;
-    let [d1, d2] = crate::sim::plant::Plant::of(&s).dampers(&s);
-    let c_eq = [
-        equivalent_damping(&d1, a.velocity, s.control.current1),
-        equivalent_damping(&d2, a.velocity, s.control.current2),
-    ];
+    let c_eq = scenario_equivalent_damping(&s, a.velocity);
     if a.json {
         let v = serde_json::json!({
             "coordinates": lin.names,

@@ -45,6 +45,16 @@ fn joint_equivalent(cfg: &DamperConfig, v: f64, i: f64) -> f64 {
     }
 }
 
+/// The equivalent viscous coefficients [N s/m] of a scenario's two dampers (for the quarter car
+/// its suspension damper and none) at rod-speed amplitude `v` [m/s] and the scenario's currents.
+pub fn scenario_equivalent_damping(s: &Scenario, v: f64) -> [f64; 2] {
+    let [d1, d2] = crate::sim::plant::Plant::of(s).dampers(s);
+    [
+        equivalent_damping(&d1, v, s.control.current1),
+        equivalent_damping(&d2, v, s.control.current2),
+    ]
+}
+
 fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
     let kind = if c > 0.0 {
         DamperKind::Viscous(Viscous { damping: c })
