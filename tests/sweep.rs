@@ -89,3 +89,15 @@ fn unknown_metric_and_bad_keys_are_named() {
     .unwrap_err();
     assert!(e.to_string().contains("heigth"));
 }
+
+#[test]
+fn a_sweep_grid_too_large_is_refused_before_it_is_built() {
+    use mrarm::sim::sweep::{check_size, Axis};
+    let axes = vec![
+        Axis::parse("arm.c1=1000:2000:2000").unwrap(),
+        Axis::parse("arm.c2=1000:2000:2000").unwrap(),
+    ];
+    let e = check_size(&axes).unwrap_err().to_string();
+    assert!(e.contains("sweep points") && e.contains("4.00e6"), "{e}");
+    assert!(check_size(&axes[..1]).is_ok());
+}

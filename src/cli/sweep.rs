@@ -32,6 +32,7 @@ pub fn run(a: &SweepArgs) -> SimResult<()> {
         .iter()
         .map(|p| Axis::parse(p))
         .collect::<SimResult<_>>()?;
+    crate::sim::sweep::check_size(&axes)?;
     let points = grid(&axes);
     // check every point's scenario and the metric names before the long work starts
     let overrides: Vec<Vec<String>> = points.iter().map(|p| point_overrides(p)).collect();

@@ -9,6 +9,7 @@
 
 use crate::sim::arm::G;
 use crate::sim::model::Model;
+use nalgebra::{Matrix4, Vector4};
 
 fn perp(v: [f64; 2]) -> [f64; 2] {
     [-v[1], v[0]]
@@ -75,37 +76,17 @@ pub fn coupled_accelerations(
     (x[0], x[1], [x[2], x[3]])
 }
 
-/// Solves `m x = r` for a symmetric positive-definite 4x4 `m` by Cholesky factorisation.
+/// Solves `m x = r` for the symmetric positive-definite 4x4 mass matrix `m` by nalgebra's
+/// Cholesky factorisation (LU should rounding ever make it indefinite).
 fn solve4(m: [[f64; 4]; 4], r: [f64; 4]) -> [f64; 4] {
-    let mut l = [[0.0; 4]; 4];
-    for i in 0..4 {
-        for j in 0..=i {
-            let mut sum = m[i][j];
-            for k in 0..j {
-                sum -= l[i][k] * l[j][k];
-            }
-            l[i][j] = if i == j {
-                sum.max(1e-300).sqrt()
-            } else {
-                sum / l[j][j]
-            };
-        }
-    }
-    let mut yv = [0.0; 4];
-    for i in 0..4 {
-        let mut sum = r[i];
-        for k in 0..i {
-            sum -= l[i][k] * yv[k];
-        }
-        yv[i] = sum / l[i][i];
-    }
-    let mut x = [0.0; 4];
-    for i in (0..4).rev() {
-        let mut sum = yv[i];
-        for k in i + 1..4 {
-            sum -= l[k][i] * x[k];
-        }
-        x[i] = sum / l[i][i];
-    }
-    x
+    let mat = Matrix4::from_fn(|i, j| m[i][j]);
+    let rhs = Vector4::from(r);
+    let x = match mat.cholesky() {
+        Some(c) => c.solve(&rhs),
+        None => mat
+            .lu()
+            .solve(&rhs)
+            .unwrap_or_else(|| Vector4::repeat(f64::NAN)),
+    };
+    [x[0], x[1], x[2], x[3]]
 }

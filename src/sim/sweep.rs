@@ -60,6 +60,24 @@ impl Axis {
     }
 }
 
+/// Refuses a grid of more than [`crate::sim::budget::MAX_SWEEP_POINTS`] points before any is
+/// built.
+pub fn check_size(axes: &[Axis]) -> SimResult<()> {
+    let points: f64 = axes.iter().map(|a| a.values.len() as f64).product();
+    let spec: Vec<String> = axes
+        .iter()
+        .map(|a| format!("{} x {}", a.key, a.values.len()))
+        .collect();
+    crate::sim::budget::within(
+        "--param",
+        spec.join(", "),
+        "sweep points",
+        points,
+        crate::sim::budget::MAX_SWEEP_POINTS,
+        "use fewer values per axis",
+    )
+}
+
 /// All grid points, the last axis varying fastest: the overrides of each point.
 pub fn grid(axes: &[Axis]) -> Vec<Vec<(String, f64)>> {
     let mut points = vec![vec![]];

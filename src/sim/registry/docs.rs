@@ -20,14 +20,28 @@ Ranges: `(a, b]` excludes a and includes b; `-` means unbounded. A few rules joi
 are listed under the table they belong to.
 ";
 
-/// Rules that join keys, by table (the checks are in `scenario::validate`).
-const RULES: &[(&str, &str)] = &[
-    ("sim", "With `dt` given, `duration / dt` is at most 2e8 steps; `duration * output_rate` is at most 5e7 samples."),
-    ("terrain", "For the robot, a step's `height` stays below 0.95 `chassis.wheel_radius` (a road wheel meets a higher step as a wall). `spacing` exceeds `length`."),
-    ("chassis", "`motion` and `sim.coupling = \"two-way\"` exclude each other."),
-    ("control", "`current1`, `current2` and `pulse_current` are at most `i_max`; `pulse_width` is at most `pulse_period`."),
-    ("damper", "`rod_radius` is below `piston_radius`; for bouc-wen, `c0a + c1a > 0`."),
-];
+/// Rules that join keys, and the bounds on work and memory, by table (the checks are in
+/// `scenario::validate` and `budget`).
+fn rules_of(group: &str) -> Vec<String> {
+    use crate::sim::budget::*;
+    match group {
+        "sim" => vec![
+            format!("A run takes at most {MAX_STEPS:.0e} integration steps (`duration` over the step, explicit or automatic) and makes at most {MAX_SAMPLES:.0e} output samples (`duration * output_rate`); a run that keeps its samples in memory (the apps, Python's `simulate`) keeps at most {MAX_KEPT_SAMPLES:.0e} (`mrarm simulate --out` streams them to disk instead)."),
+            format!("The automatic step is at least {MIN_DT:.0e} s: a model that needs less is refused as too stiff, naming the key that made it so (a light `chassis.wheel_mass`, a small damper `smooth_velocity`, ...)."),
+        ],
+        "terrain" => vec!["For the robot, a step's `height` stays below 0.95 `chassis.wheel_radius` (a road wheel meets a higher step as a wall). `spacing` exceeds `length`.".into()],
+        "chassis" => vec![
+            "`motion` and `sim.coupling = \"two-way\"` exclude each other.".into(),
+            format!("A tabulated road (sine, ISO 8608, file) has nodes every min(`wheel_radius` / 20, 1 mm) over the distance driven: at most {MAX_ROAD_NODES:.0e} nodes and {MAX_ROAD_WORK:.0e} operations to tabulate (a tiny `wheel_radius` on a long road is refused)."),
+        ],
+        "control" => vec!["`current1`, `current2` and `pulse_current` are at most `i_max`; `pulse_width` is at most `pulse_period`.".into()],
+        "damper" => vec![
+            "`rod_radius` is below `piston_radius`; for bouc-wen, `c0a + c1a > 0`.".into(),
+            format!("On the damper rig (`mrarm damper`) a test takes at most {MAX_RIG_STEPS:.0e} steps; a stepped-sine response (`mrarm frf --nonlinear`) at most {MAX_RIG_STEPS:.0e} steps over all its frequencies; a sweep at most {MAX_SWEEP_POINTS:.0e} points."),
+        ],
+        _ => vec![],
+    }
+}
 
 fn fmt_num(v: f64) -> String {
     if v != 0.0 && (v.abs() >= 1e5 || v.abs() < 1e-3) {
@@ -115,10 +129,8 @@ fn table(out: &mut String, params: &[&Param], prefix: &str, with_models: bool) {
 }
 
 fn rules(out: &mut String, group: &str) {
-    for (g, r) in RULES {
-        if *g == group {
-            let _ = writeln!(out, "\nRules: {r}");
-        }
+    for r in rules_of(group) {
+        let _ = writeln!(out, "\nRules and limits: {r}");
     }
 }
 
