@@ -105,7 +105,7 @@ def test_modes_equal_the_command_line(cli):
         assert got["damping_ratio"].tolist() == [m["damping_ratio"] for m in expected["modes"]]
         assert got["shapes"].tolist() == [m["shape"] for m in expected["modes"]]
         assert got["equivalent_damping"].tolist() == expected["equivalent_damping_N_s_per_m"]
-    assert len(mrarm.modes("default", fixed_hull=True)["frequency_hz"]) == 2
+    assert len(mrarm.modes("no-dampers", fixed_hull=True)["frequency_hz"]) == 2
 
 
 @pytest.mark.parametrize("args,kw", [
