@@ -1,11 +1,43 @@
-//! The control panel: run controls, presets and files, and the sliders that edit the scenario.
-//! A change takes effect at once; a change of structure resets the run.
+//! The control panel on the left: the run controls, the setup (presets and files) and the
+//! parameters. This file holds the panel's state, the run controls, and the one path by which a
+//! control changes a scenario key (validated by the core; a refusal becomes a message).
 
-use super::runner::LiveSim;
-use crate::presets;
-use crate::sim::scenario::{DamperModel, Law, ModelKind, ProfileKind, Scenario, Switching};
-use crate::sim::Scenario as Sc;
+use super::params;
+use super::runner::{LiveSim, RunState};
+use crate::sim::Scenario;
 use eframe::egui;
+
+/// How far "Step" advances.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum StepSize {
+    /// One display frame at 60 Hz (1/60 s).
+    #[default]
+    Frame,
+    /// 10 ms.
+    Ms10,
+    /// 0.1 s.
+    Ms100,
+}
+
+impl StepSize {
+    /// Simulated seconds.
+    pub fn seconds(self) -> f64 {
+        match self {
+            StepSize::Frame => 1.0 / 60.0,
+            StepSize::Ms10 => 0.01,
+            StepSize::Ms100 => 0.1,
+        }
+    }
+
+    /// What the page calls it.
+    pub fn name(self) -> &'static str {
+        match self {
+            StepSize::Frame => "one frame",
+            StepSize::Ms10 => "10 ms",
+            StepSize::Ms100 => "0.1 s",
+        }
+    }
+}
 
 /// UI state of the control panel (not part of the scenario).
 #[derive(Clone, Debug, Default)]
@@ -18,57 +50,99 @@ pub struct Controls {
     pub rects: Vec<(String, egui::Rect)>,
     /// A request to open the browser's file picker.
     pub pick_file: bool,
-}
-
-fn slider(
-    ui: &mut egui::Ui,
-    rects: &mut Vec<(String, egui::Rect)>,
-    id: &str,
-    value: &mut f64,
-    range: std::ops::RangeInclusive<f64>,
-    label: &str,
-    tip: &str,
-) -> bool {
-    let r = ui
-        .add(egui::Slider::new(value, range).text(label))
-        .on_hover_text(tip);
-    rects.push((id.to_string(), r.rect));
-    r.changed()
+    /// How far "Step" advances.
+    pub step: StepSize,
+    /// Values the core refused, by key, shown in red in their sliders until replaced or dismissed.
+    pub rejected: Vec<(String, f64)>,
 }
 
 impl Controls {
     /// Draws the panel and applies what the user changed.
     pub fn ui(&mut self, ui: &mut egui::Ui, live: &mut LiveSim) {
         self.rects.clear();
+        // a value stays red only while its message is on screen
+        self.rejected.retain(|(k, _)| {
+            live.messages
+                .list
+                .iter()
+                .any(|m| m.key.as_deref() == Some(k.as_str()))
+        });
         ui.heading("mrarm");
         ui.label("Tracked robot with a compliant arm and MR dampers");
         ui.separator();
+        self.run_ui(ui, live);
+        ui.separator();
+        super::setup_panel::ui(self, ui, live);
+        ui.separator();
+        super::params_panel::ui(self, ui, live);
+    }
+
+    fn run_ui(&mut self, ui: &mut egui::Ui, live: &mut LiveSim) {
+        let state = live.run_state();
         ui.horizontal_wrapped(|ui| {
-            let label = if live.paused { "Play" } else { "Pause" };
+            let (label, tip) = match state {
+                RunState::Running => ("Pause", "Pause the run (plots can be zoomed while paused)"),
+                RunState::Paused => ("Play", "Go on from here"),
+                RunState::Ended => ("Replay", "Run again from t = 0"),
+                RunState::Stopped => ("Play", "The run stopped with an error: Reset starts it again"),
+            };
+            let enabled = state != RunState::Stopped;
             if ui
-                .button(label)
-                .on_hover_text("Run or pause the simulation (plots can be zoomed while paused)")
+                .add_enabled(enabled, egui::Button::new(label))
+                .on_hover_text(tip)
+                .on_disabled_hover_text(tip)
                 .clicked()
             {
-                live.paused = !live.paused;
+                match state {
+                    RunState::Running => live.paused = true,
+                    RunState::Paused => live.paused = false,
+                    RunState::Ended => live.replay(),
+                    RunState::Stopped => {}
+                }
             }
+            let can_step = matches!(state, RunState::Running | RunState::Paused);
             if ui
-                .button("Step")
-                .on_hover_text("Advance one output sample")
+                .add_enabled(can_step, egui::Button::new("Step"))
+                .on_hover_text(format!(
+                    "Pause and advance {} of simulated time",
+                    self.step.name()
+                ))
                 .clicked()
             {
                 live.paused = true;
-                let dt = live.model().output_period;
-                live.advance(dt);
+                live.advance(self.step.seconds());
             }
+            egui::ComboBox::from_id_salt("step size")
+                .selected_text(self.step.name())
+                .width(80.0)
+                .show_ui(ui, |ui| {
+                    for s in [StepSize::Frame, StepSize::Ms10, StepSize::Ms100] {
+                        ui.selectable_value(&mut self.step, s, s.name());
+                    }
+                })
+                .response
+                .on_hover_text("How far Step advances");
             if ui
                 .button("Reset")
-                .on_hover_text("Back to t = 0 at the static equilibrium")
+                .on_hover_text(
+                    "Back to t = 0 at the static equilibrium of the last valid setup; clears errors",
+                )
                 .clicked()
             {
                 live.reset();
+                self.rejected.clear();
             }
         });
+        let t = live.sim.time();
+        let word = match state {
+            RunState::Ended => format!("ended at t = {t:.2} s"),
+            other => format!(
+                "{} · t = {t:.2} s of {:.1} s",
+                other.word(),
+                live.scenario.sim.duration
+            ),
+        };
+        ui.label(egui::RichText::new(word).strong());
         ui.horizontal(|ui| {
             ui.add_enabled(
                 !live.fast,
@@ -81,376 +155,61 @@ impl Controls {
         ui.checkbox(&mut live.fast, "as fast as possible");
         ui.checkbox(&mut live.loop_drive, "loop the drive")
             .on_hover_text("Start over when the run's duration is reached");
-        ui.separator();
+        self.param(ui, live, params::DURATION, None);
+    }
 
-        let mut s = live.scenario.clone();
-        let before = s.clone();
-        egui::ComboBox::from_label("preset")
-            .selected_text("load a preset…")
-            .show_ui(ui, |ui| {
-                for p in presets::PRESETS {
-                    if ui
-                        .selectable_label(false, p.name)
-                        .on_hover_text(presets::description(p))
-                        .clicked()
-                    {
-                        if let Ok(sc) = Sc::from_toml_str(p.text, p.name) {
-                            live.load(sc, vec![]);
-                        }
-                    }
-                }
-            });
-        ui.horizontal(|ui| {
-            if cfg!(target_arch = "wasm32") {
-                if ui
-                    .button("Open scenario or motion file…")
-                    .on_hover_text("A scenario TOML, or a t,z_A,theta CSV of measured motion")
-                    .clicked()
-                {
-                    self.pick_file = true;
-                }
-            } else {
-                ui.add(
-                    egui::TextEdit::singleline(&mut self.path)
-                        .hint_text("path to .toml or .csv")
-                        .desired_width(150.0),
-                );
-                if ui.button("Open").clicked() {
-                    match std::fs::read_to_string(&self.path) {
-                        Ok(text) => {
-                            let name = self.path.clone();
-                            open_text(live, &name, &text);
-                        }
-                        Err(e) => live.error = Some(format!("{}: {e}", self.path)),
-                    }
-                }
-            }
-        });
-        ui.label(egui::RichText::new("or drop a file on the window").small());
-        ui.separator();
-
-        if s.model == ModelKind::Robot {
-            egui::CollapsingHeader::new("road and drive")
-                .default_open(true)
-                .show(ui, |ui| {
-                    let r = s.chassis.wheel_radius;
-                    let mut h = s.terrain.height * 1e3;
-                    if matches!(s.terrain.profile, ProfileKind::Step | ProfileKind::Steps) {
-                        if slider(
-                            ui,
-                            &mut self.rects,
-                            "height",
-                            &mut h,
-                            5.0..=(0.94 * r * 1e3).floor(),
-                            "bump height h [mm]",
-                            "Height of the rectangular protrusion (below the road-wheel radius)",
-                        ) {
-                            s.terrain.height = h / 1e3;
-                        }
-                        let mut l = s.terrain.length;
-                        if slider(
-                            ui,
-                            &mut self.rects,
-                            "length",
-                            &mut l,
-                            0.02..=2.0,
-                            "bump length L [m]",
-                            "Length of the protrusion along the road",
-                        ) {
-                            s.terrain.length = l;
-                        }
-                    }
-                    let mut v = s.chassis.speed;
-                    if slider(
-                        ui,
-                        &mut self.rects,
-                        "speed",
-                        &mut v,
-                        0.1..=3.0,
-                        "speed v [m/s]",
-                        "Forward speed of the robot",
-                    ) {
-                        s.chassis.speed = v;
-                    }
-                });
-            egui::CollapsingHeader::new("arm")
-                .default_open(true)
-                .show(ui, |ui| {
-                    let a = &mut s.arm;
-                    let rects = &mut self.rects;
-                    slider(
-                        ui,
-                        rects,
-                        "c1",
-                        &mut a.c1,
-                        500.0..=50_000.0,
-                        "c1 [N m/rad]",
-                        "Torsional stiffness of the rotary assembly at A (paper: c1)",
-                    );
-                    slider(
-                        ui,
-                        rects,
-                        "c2",
-                        &mut a.c2,
-                        200.0..=20_000.0,
-                        "c2 [N m/rad]",
-                        "Torsional stiffness of the rotary assembly at B (paper: c2)",
-                    );
-                    slider(
-                        ui,
-                        rects,
-                        "b1",
-                        &mut a.b1,
-                        0.0..=100.0,
-                        "b1 [N m s/rad]",
-                        "Viscous resistance of the assembly at A (paper: b1)",
-                    );
-                    slider(
-                        ui,
-                        rects,
-                        "b2",
-                        &mut a.b2,
-                        0.0..=100.0,
-                        "b2 [N m s/rad]",
-                        "Viscous resistance of the assembly at B (paper: b2)",
-                    );
-                    slider(
-                        ui,
-                        rects,
-                        "m_b",
-                        &mut a.m_b,
-                        0.5..=40.0,
-                        "m_B [kg]",
-                        "Mass concentrated at hinge B (paper: m_B)",
-                    );
-                    slider(
-                        ui,
-                        rects,
-                        "m_c",
-                        &mut a.m_c,
-                        0.5..=40.0,
-                        "m_C [kg]",
-                        "Mass of the gripper at C (paper: m_C)",
-                    );
-                    slider(
-                        ui,
-                        rects,
-                        "payload",
-                        &mut a.payload,
-                        0.0..=20.0,
-                        "payload [kg]",
-                        "Load held by the gripper at C",
-                    );
-                });
-            egui::CollapsingHeader::new("dampers and control")
-                .default_open(true)
-                .show(ui, |ui| {
-                    for (k, d) in [&mut s.damper1, &mut s.damper2].into_iter().enumerate() {
-                        egui::ComboBox::from_label(format!("damper {} model", k + 1))
-                            .selected_text(model_name(d.model))
-                            .show_ui(ui, |ui| {
-                                for m in [
-                                    DamperModel::Bingham,
-                                    DamperModel::BoucWen,
-                                    DamperModel::Maxwell,
-                                    DamperModel::Viscous,
-                                    DamperModel::None,
-                                ] {
-                                    ui.selectable_value(&mut d.model, m, model_name(m));
-                                }
-                            });
-                    }
-                    damper_controls(ui, &mut s, self);
-                });
-        } else {
-            ui.label("Two-mass oscillator (paper Fig. 3)");
-            damper_controls(ui, &mut s, self);
-        }
-        if s != before {
-            live.apply(s);
+    /// A slider for one key; a change goes through [`Controls::set`].
+    pub fn param(&mut self, ui: &mut egui::Ui, live: &mut LiveSim, key: &str, label: Option<&str>) {
+        let Some(p) = params::find(key) else { return };
+        let values = params::Values::of(&live.scenario);
+        let rejected = self.rejected.iter().find(|(k, _)| k == key).map(|r| r.1);
+        let label = label.map_or_else(|| p.label(), str::to_string);
+        if let Some(v) = params::slider(ui, p, &label, &values, rejected, &mut self.rects) {
+            self.set(live, &[(key, v)]);
         }
     }
-}
 
-fn damper_controls(ui: &mut egui::Ui, s: &mut Scenario, c: &mut Controls) {
-    egui::ComboBox::from_label("control law")
-        .selected_text(law_name(s.control.law))
-        .show_ui(ui, |ui| {
-            for l in [
-                Law::Constant,
-                Law::Skyhook,
-                Law::Groundhook,
-                Law::Hybrid,
-                Law::Feedback,
-                Law::Pulse,
-            ] {
-                ui.selectable_value(&mut s.control.law, l, law_name(l));
-            }
-        });
-    let i_max = s.control.i_max;
-    match s.control.law {
-        Law::Constant => {
-            ui.checkbox(&mut c.one_current, "one current for both");
-            if c.one_current {
-                let mut i = s.control.current1;
-                if slider(
-                    ui,
-                    &mut c.rects,
-                    "current",
-                    &mut i,
-                    0.0..=i_max,
-                    "current I [A]",
-                    "Coil current of both MR dampers (field H = N I / 2h)",
-                ) {
-                    s.control.current1 = i;
-                    s.control.current2 = i;
+    /// Sets keys of the running scenario; the core validates. A refusal is reported in the
+    /// page's words, the refused value stays visible in its slider, and the run goes on with the
+    /// last valid setup.
+    pub fn set(&mut self, live: &mut LiveSim, changes: &[(&str, f64)]) {
+        let overrides: Vec<String> = changes.iter().map(|(k, v)| format!("{k}={v:?}")).collect();
+        let result = live
+            .scenario
+            .with_overrides(&overrides)
+            .and_then(|s| live.apply(s));
+        let key = changes[0].0;
+        match result {
+            Ok(()) => {
+                for (k, _) in changes {
+                    live.messages.forget(Some(k));
+                    self.rejected.retain(|(r, _)| r != k);
                 }
-            } else {
-                slider(
-                    ui,
-                    &mut c.rects,
-                    "current1",
-                    &mut s.control.current1,
-                    0.0..=i_max,
-                    "current I1 [A]",
-                    "Coil current of damper 1 at A",
+            }
+            Err(e) => {
+                let values = params::Values::of(&live.scenario);
+                let running = values
+                    .get(key)
+                    .map(|v| params::show_value(key, &format!("{v}")))
+                    .unwrap_or_default();
+                let outcome = format!(
+                    "not applied; the run goes on with {} = {running}",
+                    params::short_of(key)
                 );
-                slider(
-                    ui,
-                    &mut c.rects,
-                    "current2",
-                    &mut s.control.current2,
-                    0.0..=i_max,
-                    "current I2 [A]",
-                    "Coil current of damper 2 at B",
-                );
+                live.messages.error_about(key, &e, &outcome);
+                for (k, v) in changes {
+                    self.rejected.retain(|(r, _)| r != k);
+                    self.rejected.push((k.to_string(), *v));
+                }
             }
         }
-        Law::Skyhook | Law::Groundhook | Law::Hybrid => {
-            ui.horizontal(|ui| {
-                ui.selectable_value(&mut s.control.switching, Switching::OnOff, "on-off");
-                ui.selectable_value(
-                    &mut s.control.switching,
-                    Switching::Continuous,
-                    "continuous",
-                );
-            });
-            slider(
-                ui,
-                &mut c.rects,
-                "skyhook",
-                &mut s.control.skyhook_gain,
-                0.0..=5000.0,
-                "skyhook gain",
-                "Skyhook damping [N m s/rad; N s/m for the quarter car]",
-            );
-            slider(
-                ui,
-                &mut c.rects,
-                "groundhook",
-                &mut s.control.groundhook_gain,
-                0.0..=5000.0,
-                "groundhook gain",
-                "Groundhook damping",
-            );
-            if s.control.law == Law::Hybrid {
-                slider(
-                    ui,
-                    &mut c.rects,
-                    "alpha",
-                    &mut s.control.hybrid_alpha,
-                    0.0..=1.0,
-                    "hybrid share",
-                    "Skyhook share of the hybrid law",
-                );
-            }
-        }
-        Law::Feedback => {
-            slider(
-                ui,
-                &mut c.rects,
-                "kp",
-                &mut s.control.feedback_kp,
-                0.0..=20_000.0,
-                "Kp [N/m]",
-                "Stiffness of the feedback on dC",
-            );
-            slider(
-                ui,
-                &mut c.rects,
-                "kd",
-                &mut s.control.feedback_kd,
-                0.0..=5000.0,
-                "Kd [N s/m]",
-                "Damping of the feedback on dC'",
-            );
-        }
-        Law::Pulse => {
-            slider(
-                ui,
-                &mut c.rects,
-                "pulse_current",
-                &mut s.control.pulse_current,
-                0.0..=i_max,
-                "pulse current [A]",
-                "Current during a pulse",
-            );
-            slider(
-                ui,
-                &mut c.rects,
-                "pulse_period",
-                &mut s.control.pulse_period,
-                0.01..=1.0,
-                "period [s]",
-                "Pulse period",
-            );
-            let p = s.control.pulse_period;
-            slider(
-                ui,
-                &mut c.rects,
-                "pulse_width",
-                &mut s.control.pulse_width,
-                0.0..=p,
-                "width [s]",
-                "Pulse width",
-            );
-        }
     }
-}
 
-/// Opens a dropped or picked file: a scenario TOML, or measured motion for the current scenario.
-pub fn open_text(live: &mut LiveSim, name: &str, text: &str) {
-    let file = name.rsplit(['/', '\\']).next().unwrap_or(name).to_string();
-    if file.to_ascii_lowercase().ends_with(".csv") {
-        let mut s = live.scenario.clone();
-        s.chassis.motion = Some(file.clone());
-        s.sim.coupling = crate::sim::scenario::Coupling::OneWay;
-        live.load(s, vec![(file, text.to_string())]);
-    } else {
-        match Sc::from_toml_str(text, &file) {
-            Ok(s) => live.load(s, vec![]),
-            Err(e) => live.error = Some(e.to_string()),
+    /// Applies a scenario edited in place (a choice such as a damper model or a control law).
+    pub fn apply(&mut self, live: &mut LiveSim, s: Scenario) {
+        if let Err(e) = live.apply(s) {
+            live.messages
+                .error(&e, "not applied; the run goes on with the last valid setup");
         }
-    }
-}
-
-fn model_name(m: DamperModel) -> &'static str {
-    match m {
-        DamperModel::Bingham => "bingham (MR)",
-        DamperModel::BoucWen => "bouc-wen (MR)",
-        DamperModel::Maxwell => "maxwell (MR)",
-        DamperModel::Viscous => "viscous",
-        DamperModel::None => "none",
-    }
-}
-
-fn law_name(l: Law) -> &'static str {
-    match l {
-        Law::Constant => "constant",
-        Law::Skyhook => "skyhook",
-        Law::Groundhook => "groundhook",
-        Law::Hybrid => "hybrid",
-        Law::Feedback => "feedback on dC",
-        Law::Pulse => "pulse",
     }
 }

@@ -1,50 +1,35 @@
 //! The interactive simulator (desktop and browser): egui panels around a wgpu scene of the robot,
 //! live plots and metrics. It drives the simulation core and nothing else.
+//!
+//! One struct or function per panel, registered in [`MrArmApp::ui`]: the top bar
+//! ([`layout`]), the control panel ([`controls`], [`setup_panel`], [`params_panel`]), the metrics
+//! panel ([`metrics_panel`]), the plots ([`plots`]), the messages ([`messages`]) and the scene
+//! ([`scene_view`], drawn by [`scene`] and [`render`]).
 
 pub mod controls;
+pub mod layout;
+pub mod messages;
+pub mod metrics_panel;
+pub mod params;
+pub mod params_panel;
 pub mod perf;
 pub mod plots;
 pub mod render;
 pub mod runner;
 pub mod scene;
+pub mod scene_view;
+pub mod setup_panel;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
 use crate::sim::Scenario;
 use controls::Controls;
 use eframe::egui;
-use eframe::egui_wgpu;
+use layout::Layout;
 use perf::FrameTimes;
 use plots::Plots;
 use runner::LiveSim;
-use scene::ViewOptions;
-
-/// How the scene is looked at.
-#[derive(Clone, Debug)]
-pub struct ViewState {
-    /// Pixels (points) per metre.
-    pub zoom: f32,
-    /// Offset of the camera from the robot [m].
-    pub pan: egui::Vec2,
-    /// Deflection magnification of the arm.
-    pub magnification: f64,
-    /// Show the nominal arm as a ghost.
-    pub ghost: bool,
-    /// Show the frame-time overlay.
-    pub debug: bool,
-}
-
-impl Default for ViewState {
-    fn default() -> Self {
-        ViewState {
-            zoom: 220.0,
-            pan: egui::Vec2::ZERO,
-            magnification: 5.0,
-            ghost: true,
-            debug: true,
-        }
-    }
-}
+pub use scene_view::{SceneLayout, ViewState};
 
 /// The app.
 pub struct MrArmApp {
@@ -54,8 +39,18 @@ pub struct MrArmApp {
     pub controls: Controls,
     /// Scene view state.
     pub view: ViewState,
+    /// Which panels are shown.
+    pub layout: Layout,
+    /// Where the scene was drawn in the last frame.
+    pub scene_layout: SceneLayout,
+    /// The panels shown in the last frame.
+    pub shown: layout::Shown,
+    /// Physical pixels per point in the last frame (browser zoom times the UI scale).
+    pub pixels_per_point: f32,
     /// CPU time of recent frames.
     pub frame_times: FrameTimes,
+    /// Simulated seconds per wall-clock second in the last frame.
+    pub realtime_factor: f64,
     /// Frames drawn.
     pub frames: u64,
     /// Whether the custom wgpu scene could be set up.
@@ -65,7 +60,8 @@ pub struct MrArmApp {
 }
 
 impl MrArmApp {
-    /// Creates the app with `overrides` (`key=value`) applied to the default preset.
+    /// Creates the app with `overrides` (`key=value`, e.g. from the URL) applied to the default
+    /// preset one by one: a bad one is reported and skipped, the others apply.
     pub fn new(cc: &eframe::CreationContext<'_>, overrides: &[String]) -> MrArmApp {
         let (wgpu_ready, backend) = match &cc.wgpu_render_state {
             Some(rs) => {
@@ -75,212 +71,54 @@ impl MrArmApp {
             None => (false, "none".to_string()),
         };
         cc.egui_ctx.set_visuals(egui::Visuals::dark());
-        let mut live = LiveSim::default_preset();
-        if !overrides.is_empty() {
-            match live.scenario.with_overrides(overrides) {
-                Ok(s) => live.load(s, vec![]),
-                Err(e) => live.error = Some(e.to_string()),
-            }
-        }
-        MrArmApp {
-            live,
+        let mut app = MrArmApp {
+            live: LiveSim::default_preset(),
             controls: Controls {
                 one_current: true,
                 ..Controls::default()
             },
             view: ViewState::default(),
+            layout: Layout::default(),
+            scene_layout: SceneLayout::default(),
+            shown: layout::Shown::default(),
+            pixels_per_point: 1.0,
             frame_times: FrameTimes::default(),
+            realtime_factor: 0.0,
             frames: 0,
             wgpu_ready,
             backend,
+        };
+        app.apply_overrides(overrides, "URL parameter");
+        app
+    }
+
+    /// Applies `key=value` overrides one at a time; each refused one becomes a message naming it
+    /// (`source` says where it came from), and the others apply.
+    pub fn apply_overrides(&mut self, overrides: &[String], source: &str) {
+        for o in overrides {
+            let result = self
+                .live
+                .scenario
+                .with_overrides(std::slice::from_ref(o))
+                .and_then(|s| self.live.apply(s));
+            match result {
+                Ok(()) => {
+                    let key = o.split_once('=').map(|(k, _)| k.trim());
+                    self.live.messages.forget(key);
+                }
+                Err(e) => self
+                    .live
+                    .messages
+                    .error(&e, &format!("{source} `{o}` skipped; the others apply")),
+            }
         }
     }
 
     /// Loads a scenario directly (tests, hooks).
     pub fn set_scenario(&mut self, s: Scenario) {
-        self.live.apply(s);
-    }
-
-    fn scene_view(&mut self, ui: &mut egui::Ui) {
-        let rect = ui.available_rect_before_wrap();
-        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        if response.dragged() {
-            self.view.pan -= response.drag_delta() / self.view.zoom * egui::vec2(1.0, -1.0);
+        if let Err(e) = self.live.apply(s) {
+            self.live.messages.error(&e, "not applied");
         }
-        if response.hovered() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                self.view.zoom = (self.view.zoom * (1.0 + scroll * 0.002)).clamp(30.0, 3000.0);
-            }
-        }
-        if response.double_clicked() {
-            self.view.pan = egui::Vec2::ZERO;
-        }
-        let sample = self.live.latest();
-        let model = self.live.model();
-        let half_w = rect.width() as f64 / self.view.zoom as f64 * 0.5;
-        let focus = scene::focus(model, &sample);
-        let center = [
-            focus[0] + self.view.pan.x as f64,
-            focus[1] + self.view.pan.y as f64,
-        ];
-        let opts = ViewOptions {
-            magnification: self.view.magnification,
-            ghost: self.view.ghost,
-            force_scale: 150.0,
-            x_range: [center[0] - half_w - 1.0, center[0] + half_w + 1.0],
-        };
-        let sc = scene::build(model, &sample, &opts);
-        let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 0.0, egui::Color32::from_rgb(150, 180, 205));
-        let ppp = ui.ctx().pixels_per_point();
-        if self.wgpu_ready {
-            let cam = render::Camera::new(
-                [center[0] as f32, center[1] as f32],
-                self.view.zoom * ppp,
-                [rect.width() * ppp, rect.height() * ppp],
-            );
-            let instances = sc.prims.iter().map(render::Instance::from).collect();
-            painter.add(egui_wgpu::Callback::new_paint_callback(
-                rect,
-                render::SceneCallback {
-                    instances,
-                    camera: cam,
-                },
-            ));
-        } else {
-            painter.text(
-                rect.center(),
-                egui::Align2::CENTER_CENTER,
-                "no wgpu renderer: scene unavailable",
-                egui::FontId::proportional(16.0),
-                egui::Color32::WHITE,
-            );
-        }
-        let to_screen = |p: [f32; 2]| {
-            egui::pos2(
-                rect.center().x + (p[0] - center[0] as f32) * self.view.zoom,
-                rect.center().y - (p[1] - center[1] as f32) * self.view.zoom,
-            )
-        };
-        for l in &sc.labels {
-            painter.text(
-                to_screen(l.at),
-                egui::Align2::LEFT_BOTTOM,
-                &l.text,
-                egui::FontId::proportional(15.0),
-                egui::Color32::WHITE,
-            );
-        }
-        // overlay: time, magnification, view controls
-        let mut y = rect.top() + 8.0;
-        let mut line = |text: String, color: egui::Color32| {
-            painter.text(
-                egui::pos2(rect.left() + 10.0, y),
-                egui::Align2::LEFT_TOP,
-                text,
-                egui::FontId::monospace(13.0),
-                color,
-            );
-            y += 17.0;
-        };
-        line(
-            format!("t = {:6.2} s   x = {:5.2} m", sample.t, sample.x_a),
-            egui::Color32::BLACK,
-        );
-        if (self.view.magnification - 1.0).abs() > 1e-9 {
-            line(
-                format!("arm deflections magnified ×{:.0}", self.view.magnification),
-                egui::Color32::from_rgb(140, 20, 20),
-            );
-        }
-        if self.view.debug {
-            let (med, p95) = self.frame_times.median_p95();
-            line(
-                format!("frame CPU {med:4.2} ms median, {p95:4.2} ms p95"),
-                egui::Color32::from_rgb(30, 30, 90),
-            );
-        }
-        if let Some(e) = &self.live.error {
-            painter.text(
-                rect.center(),
-                egui::Align2::CENTER_CENTER,
-                e,
-                egui::FontId::proportional(15.0),
-                egui::Color32::RED,
-            );
-        }
-    }
-
-    fn metrics_ui(&mut self, ui: &mut egui::Ui) {
-        ui.heading("metrics");
-        let s = self.live.summary();
-        let dt = ui.input(|i| i.stable_dt).max(1e-6) as f64;
-        egui::Grid::new("metrics")
-            .num_columns(2)
-            .striped(true)
-            .show(ui, |ui| {
-                let mut row = |k: &str, v: String, tip: &str| {
-                    ui.label(k).on_hover_text(tip);
-                    ui.label(v);
-                    ui.end_row();
-                };
-                if let Some(a) = s.rms_body_acc {
-                    row(
-                        "rms body acc.",
-                        format!("{a:.3} m/s²"),
-                        "RMS acceleration of the sprung mass",
-                    );
-                } else {
-                    row(
-                        "rms |dC|",
-                        format!("{:.2} mm", s.rms_d_c * 1e3),
-                        "RMS deviation of the gripper C from its nominal position (hull frame)",
-                    );
-                    row(
-                        "peak |dC|",
-                        format!("{:.2} mm", s.peak_d_c * 1e3),
-                        "Largest deviation of C",
-                    );
-                    row(
-                        "settling C",
-                        format!("{:.2} s", s.settling_time_c),
-                        "Last time |dC| left the 1 mm band",
-                    );
-                }
-                row(
-                    "F_zef",
-                    s.f_zef.map_or("-".into(), |f| format!("{f:.1} N")),
-                    "Effective track load fluctuation, paper eq. 1",
-                );
-                row(
-                    "damper energy",
-                    format!("{:.2} J", s.energy_1 + s.energy_2),
-                    "Energy absorbed by both dampers",
-                );
-                row(
-                    "coil power",
-                    format!("{:.1} W", s.coil_power),
-                    "Mean electrical power of the coils",
-                );
-                row(
-                    "real-time factor",
-                    format!("{:.2}", self.live.last_advance / dt),
-                    "Simulated seconds per wall-clock second",
-                );
-            });
-        ui.separator();
-        ui.heading("view");
-        ui.add(
-            egui::Slider::new(&mut self.view.magnification, 1.0..=50.0)
-                .logarithmic(true)
-                .text("deflection ×"),
-        )
-        .on_hover_text("Magnification of the arm's joint deviations (millimetres at true scale)");
-        ui.checkbox(&mut self.view.ghost, "ghost of the nominal arm");
-        ui.checkbox(&mut self.view.debug, "frame-time overlay");
-        ui.add(egui::Slider::new(&mut self.live.window, 2.0..=60.0).text("plot window [s]"));
-        ui.label(egui::RichText::new("drag: pan · wheel: zoom · double-click: follow").small());
     }
 
     fn take_dropped_files(&mut self, ui: &egui::Ui) {
@@ -289,11 +127,26 @@ impl MrArmApp {
             #[cfg(not(target_arch = "wasm32"))]
             if let Ok(bytes) = f.bytes() {
                 let name = f.path().display().to_string();
-                controls::open_text(&mut self.live, &name, &String::from_utf8_lossy(&bytes));
+                setup_panel::open_text(&mut self.live, &name, &String::from_utf8_lossy(&bytes));
             }
             #[cfg(target_arch = "wasm32")]
             let _ = f;
         }
+    }
+
+    fn messages_ui(&mut self, ui: &mut egui::Ui) {
+        if self.live.messages.list.is_empty() {
+            return;
+        }
+        egui::ScrollArea::vertical()
+            .id_salt("messages")
+            .max_height((ui.available_height() * 0.3).max(60.0))
+            .show(ui, |ui| {
+                if let Some(offer) = self.live.messages.ui(ui) {
+                    self.live.accept(offer);
+                }
+            });
+        ui.add_space(4.0);
     }
 }
 
@@ -305,23 +158,52 @@ impl eframe::App for MrArmApp {
         web::exchange(self);
         let dt = ui.input(|i| i.stable_dt).clamp(0.0, 0.1) as f64;
         self.live.frame(dt);
-        egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(290.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls.ui(ui, &mut self.live));
+        self.realtime_factor = self.live.last_advance / dt.max(1e-6);
+        let screen = ui.max_rect().size();
+        let shown = self.layout.shown(screen);
+        self.shown = shown;
+        self.pixels_per_point = ui.ctx().pixels_per_point();
+        egui::Panel::top("bar").show(ui, |ui| layout::top_bar(self, ui, shown));
+        if shown.controls {
+            egui::Panel::left("controls")
+                .resizable(true)
+                .default_size(290.0)
+                .max_size((screen.x * 0.45).max(200.0))
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical()
+                        .show(ui, |ui| self.controls.ui(ui, &mut self.live));
+                });
+        }
+        if shown.metrics {
+            egui::Panel::right("metrics")
+                .resizable(true)
+                .default_size(250.0)
+                .max_size((screen.x * 0.35).max(200.0))
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        metrics_panel::ui(ui, &mut self.live, &mut self.view)
+                    });
+                });
+        }
+        if self.layout.plots_maximised {
+            egui::CentralPanel::default().show(ui, |ui| {
+                self.messages_ui(ui);
+                Plots::ui(ui, &self.live);
             });
-        egui::Panel::right("metrics")
-            .resizable(true)
-            .default_size(220.0)
-            .show(ui, |ui| self.metrics_ui(ui));
-        egui::Panel::bottom("plots")
-            .resizable(true)
-            .default_size(340.0)
-            .min_size(240.0)
-            .show(ui, |ui| Plots::ui(ui, &self.live));
-        egui::CentralPanel::default().show(ui, |ui| self.scene_view(ui));
-        if !self.live.paused {
+        } else {
+            let h = ui.available_height();
+            egui::Panel::bottom("plots")
+                .resizable(true)
+                .default_size((h * 0.38).max(100.0))
+                .min_size(80.0)
+                .max_size((h * 0.7).max(100.0))
+                .show(ui, |ui| Plots::ui(ui, &self.live));
+            egui::CentralPanel::default().show(ui, |ui| {
+                self.messages_ui(ui);
+                self.scene_view(ui);
+            });
+        }
+        if self.live.run_state() == runner::RunState::Running {
             ui.ctx().request_repaint();
         }
         self.frames += 1;

@@ -1,6 +1,8 @@
 //! The live simulation behind the app: a scenario, its model and state, stepped by a fixed-dt
-//! accumulator with a cap on simulated time per frame, and a rolling history for the plots.
+//! accumulator with a cap on simulated time per frame, a rolling history for the plots, the
+//! metrics of the run in progress and of the last complete run, and the messages for the user.
 
+use super::messages::{Messages, Offer};
 use crate::presets;
 use crate::sim::metrics::{Metrics, Summary};
 use crate::sim::outputs::Sample;
@@ -13,16 +15,58 @@ pub const MAX_SIM_PER_FRAME: f64 = 0.25;
 /// Simulated seconds per frame in "as fast as possible" mode.
 pub const FAST_SIM_PER_FRAME: f64 = 0.2;
 
+/// What the run is doing, as the run controls show it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunState {
+    /// Advancing with the wall clock.
+    Running,
+    /// Paused by the user; frames only redraw.
+    Paused,
+    /// The run reached its duration and looping is off: Replay starts it again.
+    Ended,
+    /// An error (divergence) stopped the run: Reset recovers.
+    Stopped,
+}
+
+impl RunState {
+    /// The word the page shows.
+    pub fn word(self) -> &'static str {
+        match self {
+            RunState::Running => "running",
+            RunState::Paused => "paused",
+            RunState::Ended => "ended",
+            RunState::Stopped => "stopped by an error",
+        }
+    }
+}
+
+/// The metrics of one complete run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CompleteRun {
+    /// Its summary.
+    pub summary: Summary,
+    /// The scenario it ran (to tell the user when the setup changed since).
+    pub scenario: Scenario,
+    /// Simulated time at which its metrics started [s] (0 unless a change restarted them).
+    pub since: f64,
+}
+
 /// A running simulation with its history.
 pub struct LiveSim {
-    /// The scenario being simulated (what the controls edit).
+    /// The scenario being simulated (what the controls edit); always valid.
     pub scenario: Scenario,
     /// The running simulation.
     pub sim: Simulation,
     /// Output samples of the last `window` seconds.
     pub history: VecDeque<Sample>,
-    /// Metrics since the last reset.
+    /// Metrics since `metrics_since`.
     pub metrics: Metrics,
+    /// Simulated time at which the live metrics started [s].
+    pub metrics_since: f64,
+    /// Why the live metrics restarted mid-run, if they did.
+    pub metrics_note: Option<String>,
+    /// The last complete run's metrics.
+    pub last_run: Option<CompleteRun>,
     /// Plot window [s].
     pub window: f64,
     /// Paused: frames only redraw.
@@ -31,13 +75,17 @@ pub struct LiveSim {
     pub speed: f64,
     /// Run as fast as the frame budget allows.
     pub fast: bool,
-    /// Restart the drive when the robot has passed the obstacle.
+    /// Restart the drive when the run's duration is reached.
     pub loop_drive: bool,
-    /// The last error (bad parameter, divergence), shown to the user.
-    pub error: Option<String>,
+    /// The error that stopped the run (divergence), if any; Reset clears it.
+    pub stopped: Option<String>,
+    /// Messages for the user (rejected values, skipped URL keys, notes, offers).
+    pub messages: Messages,
     /// Simulated seconds advanced in the last frame.
     pub last_advance: f64,
     data: Vec<(String, String)>,
+    /// The data files of the running model, by name (measured motion loaded by the user).
+    pub data_names: Vec<String>,
 }
 
 impl LiveSim {
@@ -50,13 +98,18 @@ impl LiveSim {
             sim: Simulation::new(model),
             history: VecDeque::new(),
             metrics,
+            metrics_since: 0.0,
+            metrics_note: None,
+            last_run: None,
             window: 10.0,
             paused: false,
             speed: 1.0,
             fast: false,
             loop_drive: true,
-            error: None,
+            stopped: None,
+            messages: Messages::default(),
             last_advance: 0.0,
+            data_names: data.iter().map(|d| d.0.clone()).collect(),
             data,
         })
     }
@@ -82,71 +135,122 @@ impl LiveSim {
             .unwrap_or_else(|| self.sim.sample())
     }
 
-    /// The summary since the last reset.
+    /// The summary of the live metrics.
     pub fn summary(&self) -> Summary {
         self.metrics.summary()
     }
 
-    /// Applies a changed scenario. Parameter changes keep the state; changes of structure (state
-    /// layout, damper models, base motion, model kind) reset the run.
-    pub fn apply(&mut self, scenario: Scenario) {
-        match build(&scenario, &self.data) {
-            Ok(model) => {
-                let same = model.layout == self.sim.model.layout
-                    && model
-                        .dampers
-                        .iter()
-                        .zip(&self.sim.model.dampers)
-                        .all(|(a, b)| {
-                            std::mem::discriminant(&a.kind) == std::mem::discriminant(&b.kind)
-                        })
-                    && model.motion.is_some() == self.sim.model.motion.is_some()
-                    && scenario.model == self.scenario.model;
-                self.scenario = scenario;
-                self.error = None;
-                if same {
-                    let state = self.sim.state;
-                    let t = state.t;
-                    self.sim = Simulation::new(model);
-                    self.sim.state = state;
-                    self.sim.state.command = self.sim.model.controller.initial_command();
-                    self.sim.skip_outputs_before(t);
-                } else {
-                    self.restart_with(model);
-                }
-            }
-            Err(e) => self.error = Some(e.to_string()),
+    /// Whether the run has reached its duration.
+    pub fn at_end(&self) -> bool {
+        self.sim.time() >= self.scenario.sim.duration - 1e-9
+    }
+
+    /// What the run is doing.
+    pub fn run_state(&self) -> RunState {
+        if self.stopped.is_some() {
+            RunState::Stopped
+        } else if self.at_end() && !self.loop_drive {
+            RunState::Ended
+        } else if self.paused {
+            RunState::Paused
+        } else {
+            RunState::Running
         }
     }
 
-    /// Loads another scenario (a preset or a file) and restarts.
-    pub fn load(&mut self, scenario: Scenario, data: Vec<(String, String)>) {
-        self.data = data;
-        match build(&scenario, &self.data) {
+    /// Tries a changed scenario. A valid one is applied: parameter changes keep the state and
+    /// restart the metrics with a note; changes of structure (state layout, damper models, base
+    /// motion, model kind) restart the run. An invalid one is refused and returned as the error;
+    /// the run goes on with the last valid setup.
+    pub fn apply(&mut self, scenario: Scenario) -> Result<(), SimError> {
+        let model = build(&scenario, &self.data)?;
+        let same = model.layout == self.sim.model.layout
+            && model
+                .dampers
+                .iter()
+                .zip(&self.sim.model.dampers)
+                .all(|(a, b)| std::mem::discriminant(&a.kind) == std::mem::discriminant(&b.kind))
+            && model.motion.is_some() == self.sim.model.motion.is_some()
+            && scenario.model == self.scenario.model;
+        let changed = changed_keys(&self.scenario, &scenario);
+        let physics = changed.iter().any(|k| !NOT_PHYSICS.contains(&k.as_str()));
+        self.scenario = scenario;
+        if same && self.stopped.is_none() {
+            let state = self.sim.state;
+            let t = state.t;
+            self.sim = Simulation::new(model);
+            self.sim.state = state;
+            self.sim.state.command = self.sim.model.controller.initial_command();
+            self.sim.skip_outputs_before(t);
+            if physics && t > 0.0 && !self.at_end() {
+                self.metrics = Metrics::new(&self.sim.model);
+                self.metrics_since = t;
+                self.metrics_note = Some(format!(
+                    "metrics restarted at t = {t:.2} s: {} changed",
+                    changed.join(", ")
+                ));
+            }
+        } else {
+            self.restart_with(model);
+        }
+        Ok(())
+    }
+
+    /// Loads another scenario (a preset or a file) and restarts; an invalid one is refused and
+    /// reported, and the running one stays.
+    pub fn load(&mut self, scenario: Scenario, data: Vec<(String, String)>) -> bool {
+        match build(&scenario, &data) {
             Ok(model) => {
+                self.data_names = data.iter().map(|d| d.0.clone()).collect();
+                self.data = data;
                 self.scenario = scenario;
-                self.error = None;
+                self.last_run = None;
+                self.messages.clear();
                 self.restart_with(model);
+                true
             }
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => {
+                self.messages
+                    .error(&e, "not loaded; the current setup keeps running");
+                false
+            }
         }
     }
 
-    /// Back to t = 0 at the static equilibrium.
+    /// Back to t = 0 at the static equilibrium of the running (last valid) setup; clears errors.
     pub fn reset(&mut self) {
         let model = self.sim.model.clone();
+        self.messages.clear_errors();
         self.restart_with(model);
+    }
+
+    /// Acts on an offer the user accepted.
+    pub fn accept(&mut self, offer: Offer) {
+        match offer {
+            Offer::LoadWithDuration { scenario, data, .. } => {
+                self.load(*scenario, data);
+            }
+        }
     }
 
     fn restart_with(&mut self, model: Model) {
         self.metrics = Metrics::new(&model);
+        self.metrics_since = 0.0;
+        self.metrics_note = None;
+        self.stopped = None;
         self.sim = Simulation::new(model);
         self.history.clear();
     }
 
+    /// Starts the run again from t = 0 (the Replay button).
+    pub fn replay(&mut self) {
+        self.reset();
+        self.paused = false;
+    }
+
     /// Advances by `dt` seconds of wall-clock time (scaled by the speed, capped per frame).
     pub fn frame(&mut self, dt: f64) {
-        if self.paused || self.error.is_some() {
+        if self.paused || self.stopped.is_some() {
             self.last_advance = 0.0;
             return;
         }
@@ -160,13 +264,18 @@ impl LiveSim {
 
     /// Advances by `step` simulated seconds (also used for single steps while paused).
     pub fn advance(&mut self, step: f64) {
+        if self.stopped.is_some() {
+            self.last_advance = 0.0;
+            return;
+        }
         let duration = self.scenario.sim.duration;
-        if self.sim.time() >= duration - 1e-9 {
+        if self.at_end() {
             if !self.loop_drive {
                 self.last_advance = 0.0;
                 return;
             }
-            self.reset();
+            let model = self.sim.model.clone();
+            self.restart_with(model);
         }
         let target = (self.sim.time() + step.max(0.0)).min(duration);
         let window = self.window;
@@ -181,9 +290,57 @@ impl LiveSim {
             }
         });
         self.last_advance = self.sim.time() - before;
-        if let Err(e) = result {
-            self.error = Some(e.to_string());
+        match result {
+            Err(e) => {
+                self.stopped = Some(e.to_string());
+                self.messages
+                    .error(&e, "the run stopped; Reset starts it again");
+            }
+            Ok(()) if self.at_end() => {
+                self.last_run = Some(CompleteRun {
+                    summary: self.metrics.summary(),
+                    scenario: self.scenario.clone(),
+                    since: self.metrics_since,
+                });
+            }
+            Ok(()) => {}
         }
+    }
+}
+
+/// Scenario keys whose change does not alter the physics of the run in progress.
+const NOT_PHYSICS: &[&str] = &["name", "sim.duration", "sim.output_rate"];
+
+/// The dotted keys whose values differ between two scenarios.
+pub fn changed_keys(a: &Scenario, b: &Scenario) -> Vec<String> {
+    let (Ok(ta), Ok(tb)) = (toml::Value::try_from(a), toml::Value::try_from(b)) else {
+        return vec!["the setup".into()];
+    };
+    let mut out = Vec::new();
+    diff("", &ta, &tb, &mut out);
+    out
+}
+
+fn diff(prefix: &str, a: &toml::Value, b: &toml::Value, out: &mut Vec<String>) {
+    match (a, b) {
+        (toml::Value::Table(x), toml::Value::Table(y)) => {
+            let mut keys: Vec<&String> = x.keys().chain(y.keys()).collect();
+            keys.sort();
+            keys.dedup();
+            for k in keys {
+                let name = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                match (x.get(k), y.get(k)) {
+                    (Some(p), Some(q)) => diff(&name, p, q, out),
+                    _ => out.push(name),
+                }
+            }
+        }
+        _ if a != b => out.push(prefix.to_string()),
+        _ => {}
     }
 }
 

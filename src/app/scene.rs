@@ -111,6 +111,44 @@ pub fn focus(model: &Model, s: &Sample) -> [f64; 2] {
     ]
 }
 
+/// The world rectangle `[x0, z0, x1, z1]` [m] that holds the whole robot (hull, tracks and the
+/// nominal arm) or the two-mass oscillator at this sample, with a margin: what "fit" frames.
+pub fn bounds(model: &Model, s: &Sample) -> [f64; 4] {
+    let r = model.chassis.wheel_radius;
+    if model.quarter_car.is_some() {
+        return [s.x_a - 0.45, -0.05, s.x_a + 0.45, r + 0.55];
+    }
+    let ch = &model.chassis;
+    let lo = ch.stations.iter().cloned().fold(f64::MAX, f64::min) - r - 0.30;
+    let hi = ch.stations.iter().cloned().fold(f64::MIN, f64::max) + r + 0.30;
+    let theta = s.theta;
+    let x_hull = s.x_a - (ch.hinge[0] * theta.cos() - ch.hinge[1] * theta.sin());
+    let a = [s.x_a, model.hinge_height() + s.z_a];
+    let nominal = model.arm.pose(a, theta, [0.0, 0.0]);
+    let xs = [x_hull + lo, x_hull + hi, a[0], nominal.b[0], nominal.c[0]];
+    let zs = [0.0, a[1], nominal.b[1], nominal.c[1], model.cg_height + 0.1];
+    let (x0, x1) = xs
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+    let (z0, z1) = zs
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(l, h), &z| (l.min(z), h.max(z)));
+    let m = 0.08 * (x1 - x0).max(z1 - z0);
+    // room on the right for the label "C gripper"
+    [x0 - m, z0.min(0.0) - m, x1 + m + 0.2, z1 + m]
+}
+
+/// The arm's hinges as drawn (deviations magnified): A, B, C [m]; `None` for the oscillator.
+pub fn hinges(model: &Model, s: &Sample, magnification: f64) -> Option<[[f64; 2]; 3]> {
+    if model.quarter_car.is_some() {
+        return None;
+    }
+    let a = [s.x_a, model.hinge_height() + s.z_a];
+    let k = magnification;
+    let p = model.arm.pose(a, s.theta, [s.q[0] * k, s.q[1] * k]);
+    Some([a, p.b, p.c])
+}
+
 /// Builds the scene of a robot model at one sample.
 pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
     let mut sc = Scene::default();
@@ -166,6 +204,17 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         angle: theta as f32,
         color: HULL_DARK,
     });
+    // pedestal from the hull's top to hinge A (the shoulder stands on the hull)
+    let top = bottom + 0.26;
+    let hinge = DVec2::new(ch.hinge[0], ch.hinge[1]);
+    if hinge.y > top {
+        sc.prims.push(Prim::Box {
+            c: v(to_world(DVec2::new(hinge.x, 0.5 * (top + hinge.y)))),
+            h: [0.035, (0.5 * (hinge.y - top)) as f32],
+            angle: theta as f32,
+            color: HULL_DARK,
+        });
+    }
     // sprocket (rear) and idler (front), raised, fixed to the hull
     let sprocket = to_world(DVec2::new(lo - 0.16, bottom + 0.02));
     let idler = to_world(DVec2::new(hi + 0.16, bottom + 0.02));
@@ -270,6 +319,22 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         // the preceding body's frame with the lever's nominal direction along +x
         let base = DVec2::from_angle(frame + lever_nominal);
         let body = joint + base.rotate(DVec2::from(mount.body_end()));
+        // the bracket that holds the damper's body end on its body: a strut down to the hull's
+        // top for damper 1, to the nearest point of link AB for damper 2
+        let foot = if kd == 0 {
+            let local = DVec2::new(rot.x, -rot.y).rotate(body - o);
+            to_world(DVec2::new(local.x, top.min(local.y)))
+        } else {
+            let ab = b - a;
+            let u = ((body - a).dot(ab) / ab.length_squared().max(1e-12)).clamp(0.0, 1.0);
+            a + ab * u
+        };
+        sc.prims.push(Prim::Segment {
+            a: v(foot),
+            b: v(body),
+            w: 0.010,
+            color: if kd == 0 { HULL_DARK } else { LINK },
+        });
         let lever_dir = DVec2::from_angle(if kd == 0 { shown.p1 } else { shown.p2 });
         let rod_end = joint + lever_dir * mount.distance;
         let axis = rod_end - body;
@@ -317,7 +382,7 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         r: mass_r(arm.m_c),
         color: MASS,
     });
-    for (p, t) in [(a, "A"), (b, "B"), (c, "C")] {
+    for (p, t) in [(a, "A shoulder"), (b, "B elbow"), (c, "C gripper")] {
         sc.labels.push(Label {
             at: v(p + DVec2::new(0.04, 0.05)),
             text: t.into(),

@@ -122,60 +122,85 @@ pub fn set(key: &str, value: &str) {
     SHARED.with(|s| s.borrow_mut().pending.push(format!("{key}={value}")));
 }
 
-/// Once per frame: applies queued overrides and picked files, publishes the state, opens the file
-/// picker when asked.
+/// Once per frame: applies queued overrides (each on its own: a bad one is reported and skipped),
+/// picked files, publishes the state, opens the file picker when asked.
 pub fn exchange(app: &mut MrArmApp) {
     let (pending, picked) = SHARED.with(|s| {
         let mut s = s.borrow_mut();
         (std::mem::take(&mut s.pending), s.picked.take())
     });
     if !pending.is_empty() {
-        match app.live.scenario.with_overrides(&pending) {
-            Ok(sc) => app.live.apply(sc),
-            Err(e) => app.live.error = Some(e.to_string()),
-        }
+        app.apply_overrides(&pending, "mrarm_set");
     }
     if let Some((name, text)) = picked {
-        super::controls::open_text(&mut app.live, &name, &text);
+        super::setup_panel::open_text(&mut app.live, &name, &text);
     }
     if std::mem::take(&mut app.controls.pick_file) {
         open_picker();
     }
-    let s = app.live.latest();
-    let sum = app.live.summary();
+    let json = state(app);
+    SHARED.with(|s| s.borrow_mut().state_json = json.to_string());
+}
+
+/// The app's state for the test hooks.
+pub fn state(app: &MrArmApp) -> serde_json::Value {
+    use super::params;
+    let live = &app.live;
+    let s = live.latest();
+    let sum = live.summary();
     let (med, p95) = app.frame_times.median_p95();
+    let rect =
+        |r: &eframe::egui::Rect| serde_json::json!([r.min.x, r.min.y, r.width(), r.height()]);
     let widgets: serde_json::Map<String, serde_json::Value> = app
         .controls
         .rects
         .iter()
-        .map(|(k, r)| {
-            (
-                k.clone(),
-                serde_json::json!([r.min.x, r.min.y, r.width(), r.height()]),
-            )
-        })
+        .map(|(k, r)| (k.clone(), rect(r)))
         .collect();
-    let sc = &app.live.scenario;
-    let json = serde_json::json!({
+    let values = params::Values::of(&live.scenario);
+    let params: serde_json::Map<String, serde_json::Value> = params::PARAMS
+        .iter()
+        .filter_map(|p| Some((p.key.to_string(), serde_json::json!(values.get(p.key)?))))
+        .collect();
+    let band = live.scenario.sim.settle_band;
+    let last = live.last_run.as_ref().map(|r| {
+        serde_json::json!({
+            "rms_dC": r.summary.rms_d_c,
+            "peak_dC": r.summary.peak_d_c,
+            "duration": r.summary.duration,
+            "settling_C": r.summary.settling_time_c,
+        })
+    });
+    let sl = &app.scene_layout;
+    serde_json::json!({
         "t": s.t,
         "frames": app.frames,
         "dC": s.d_c,
         "rms_dC": sum.rms_d_c,
         "peak_dC": sum.peak_d_c,
-        "error": app.live.error,
+        "settling_C": super::metrics_panel::settling_text(&sum, s.d_c_abs(), band, live.metrics_since),
+        "last_run": last,
+        "metrics_note": live.metrics_note,
+        "run_state": live.run_state().word(),
+        "messages": live.messages.texts(),
+        "error": live.messages.list.iter().find(|m| m.kind == super::messages::Kind::Error).map(|m| m.text.clone()),
         "wgpu": app.wgpu_ready,
         "backend": app.backend,
         "frame_ms": [med, p95],
-        "params": {
-            "terrain.height": sc.terrain.height,
-            "chassis.speed": sc.chassis.speed,
-            "control.current1": sc.control.current1,
-            "control.current2": sc.control.current2,
-            "arm.c1": sc.arm.c1,
+        "params": params,
+        "running_current": live.model().controller.initial_command(),
+        "one_current": app.controls.one_current,
+        "plots": super::plots::Plots::titles(live),
+        "layout": {
+            "controls": app.shown.controls,
+            "metrics": app.shown.metrics,
+            "ppp": app.pixels_per_point,
+            "scene": rect(&sl.rect),
+            "hinges": sl.hinges.map(|h| h.map(|p| [p.x, p.y])),
+            "plots_maximised": app.layout.plots_maximised,
         },
         "widgets": widgets,
-    });
-    SHARED.with(|s| s.borrow_mut().state_json = json.to_string());
+    })
 }
 
 fn open_picker() {

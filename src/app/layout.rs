@@ -1,0 +1,143 @@
+//! Which panels are shown and the top bar that toggles them. On a narrow or zoomed window the
+//! side panels collapse (the top bar then carries the run button and the key metrics) so that
+//! the scene and the plots keep their room; the plots can be maximised (a presentation mode);
+//! the UI scale follows the browser's zoom and Ctrl+= / Ctrl+- (also the A−/A+ buttons).
+
+use super::metrics_panel;
+use super::runner::RunState;
+use super::MrArmApp;
+use eframe::egui;
+
+/// Narrower than this [points], the metrics panel collapses.
+pub const METRICS_MIN_WIDTH: f32 = 1250.0;
+/// Narrower than this [points], the control panel collapses too.
+pub const CONTROLS_MIN_WIDTH: f32 = 900.0;
+
+/// The user's choices; `None` follows the window's width.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Layout {
+    /// Show the control panel.
+    pub controls: Option<bool>,
+    /// Show the metrics panel.
+    pub metrics: Option<bool>,
+    /// Plots fill the window (presentation mode).
+    pub plots_maximised: bool,
+}
+
+/// The panels shown this frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Shown {
+    /// The control panel.
+    pub controls: bool,
+    /// The metrics panel.
+    pub metrics: bool,
+}
+
+impl Layout {
+    /// What to show on a window of `size` points.
+    pub fn shown(&self, size: egui::Vec2) -> Shown {
+        if self.plots_maximised {
+            return Shown {
+                controls: false,
+                metrics: false,
+            };
+        }
+        Shown {
+            controls: self.controls.unwrap_or(size.x >= CONTROLS_MIN_WIDTH),
+            metrics: self.metrics.unwrap_or(size.x >= METRICS_MIN_WIDTH),
+        }
+    }
+}
+
+/// The top bar.
+pub fn top_bar(app: &mut MrArmApp, ui: &mut egui::Ui, shown: Shown) {
+    ui.horizontal_wrapped(|ui| {
+        let mut c = shown.controls;
+        if ui
+            .toggle_value(&mut c, "controls")
+            .on_hover_text("Show or hide the control panel")
+            .changed()
+        {
+            app.layout.controls = Some(c);
+            app.layout.plots_maximised = false;
+        }
+        let mut m = shown.metrics;
+        if ui
+            .toggle_value(&mut m, "metrics")
+            .on_hover_text("Show or hide the metrics panel")
+            .changed()
+        {
+            app.layout.metrics = Some(m);
+            app.layout.plots_maximised = false;
+        }
+        let mut p = app.layout.plots_maximised;
+        if ui
+            .toggle_value(&mut p, "full-window plots")
+            .on_hover_text("Plots fill the window (presentation mode); again to return")
+            .changed()
+        {
+            app.layout.plots_maximised = p;
+        }
+        ui.separator();
+        let ctx = ui.ctx().clone();
+        if ui
+            .small_button("A-")
+            .on_hover_text("Smaller UI (Ctrl+-)")
+            .clicked()
+        {
+            egui::gui_zoom::zoom_out(&ctx);
+        }
+        ui.label(format!("{:.0} %", ctx.pixels_per_point() * 100.0))
+            .on_hover_text("UI scale: follows the browser's zoom, Ctrl+= and Ctrl+-");
+        if ui
+            .small_button("A+")
+            .on_hover_text("Larger UI (Ctrl+=)")
+            .clicked()
+        {
+            egui::gui_zoom::zoom_in(&ctx);
+        }
+        if !shown.controls {
+            // the panel with the run controls is hidden: keep the essentials here
+            ui.separator();
+            let live = &mut app.live;
+            let state = live.run_state();
+            let label = match state {
+                RunState::Running => "Pause",
+                RunState::Paused => "Play",
+                RunState::Ended => "Replay",
+                RunState::Stopped => "Play",
+            };
+            if ui
+                .add_enabled(state != RunState::Stopped, egui::Button::new(label))
+                .clicked()
+            {
+                match state {
+                    RunState::Running => live.paused = true,
+                    RunState::Paused => live.paused = false,
+                    RunState::Ended => live.replay(),
+                    RunState::Stopped => {}
+                }
+            }
+            if ui.button("Reset").clicked() {
+                live.reset();
+                app.controls.rejected.clear();
+            }
+            ui.label(format!("t = {:.2} s", live.sim.time()));
+        }
+        if !shown.metrics && app.live.model().quarter_car.is_none() {
+            ui.separator();
+            let s = app.live.summary();
+            ui.label(format!(
+                "rms |dC| {:.2} mm · peak {:.2} mm · settling {}",
+                s.rms_d_c * 1e3,
+                s.peak_d_c * 1e3,
+                metrics_panel::settling_text(
+                    &s,
+                    app.live.latest().d_c_abs(),
+                    app.live.scenario.sim.settle_band,
+                    app.live.metrics_since
+                )
+            ));
+        }
+    });
+}
