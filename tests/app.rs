@@ -256,6 +256,19 @@ fn an_out_of_range_value_shows_the_range_error_and_reset_clears_it() {
 }
 
 #[test]
+fn a_payload_that_tips_the_robot_is_refused_in_the_page_words() {
+    let mut h = harness(&[]);
+    h.run_steps(2);
+    type_into(&mut h, "payload [kg]", "500", &|app| app.live.scenario.arm.payload == 0.0);
+    h.key_press(egui::Key::Enter);
+    h.run_steps(2);
+    let text = messages(&h);
+    assert!(text.contains("this setup cannot stand"), "{text}");
+    assert!(!text.contains("chassis.wheel_x") && !text.contains("chassis.hinge"), "{text}");
+    assert_eq!(h.state().live.scenario.arm.payload, 0.0);
+}
+
+#[test]
 fn a_message_can_be_dismissed() {
     let mut h = harness(&["nonsense=1"]);
     h.run_steps(2);
@@ -543,4 +556,25 @@ fn the_plots_can_be_maximised() {
     h.get_by_label("full-window plots").click();
     h.run_steps(2);
     assert!(!h.state().layout.plots_maximised);
+}
+
+#[test]
+fn a_diverged_run_says_stopped_and_reset_recovers() {
+    // joints with almost no stiffness swing past the small-deviation model's range at the bump
+    let mut h = harness(&["arm.c1=1", "arm.c2=1", "arm.b1=0", "arm.b2=0"]);
+    h.get_by_label("as fast as possible").click();
+    let mut steps = 0;
+    while h.state().live.run_state() != RunState::Stopped {
+        h.step();
+        steps += 1;
+        assert!(steps < 100, "the run did not diverge: t = {}", h.state().live.sim.time());
+    }
+    h.run_steps(2);
+    assert!(messages(&h).contains("the run stopped; Reset starts it again"), "{}", messages(&h));
+    h.get_by_label_contains("stopped by an error");
+    assert!(h.query_by_label("Pause").is_none(), "no Pause on a stopped run");
+    h.get_by_label("Reset").click();
+    h.run_steps(2);
+    assert!(!h.state().live.messages.has_error(), "{}", messages(&h));
+    assert_ne!(h.state().live.run_state(), RunState::Stopped);
 }

@@ -213,10 +213,13 @@ pub fn describe(e: &SimError) -> String {
                 format!("`{given}`: {reason}")
             }
         }
-        SimError::Physics { message } if message.starts_with("no static equilibrium") => format!(
+        // the core's text advises keys of the scenario file (wheel stations, hinge position)
+        // that have no control on this page: say it with the controls the page has
+        SimError::Physics { message } if message.starts_with("no static equilibrium") => {
             "this setup cannot stand: the centre of gravity of hull and arm lies outside the road \
-             wheels, so the robot would tip over; lower the payload or the arm's masses ({message})"
-        ),
+             wheels, so the robot would tip over; lower the payload or the arm's masses"
+                .to_string()
+        }
         other => other.to_string(),
     }
 }

@@ -67,15 +67,42 @@ async function openPage(ctx, query, errors) {
 }
 
 async function dragCurrent(page, s, fraction) {
-  const r = s.widgets.current; // [x, y, w, h] in CSS px; the slider's track is the left part
+  const r = s.widgets["control.current1"]; // [x, y, w, h] in CSS px; the slider's track is the left part
   const x = r[0] + 4 + fraction * (r[2] * 0.45 - 8);
   await page.mouse.click(x, r[1] + r[3] / 2);
 }
 
+// The number field of a slider: right of its 100 px track (egui's default slider width).
+function valueField(r) { return [r[0] + 100 + 8 + 16, r[1] + r[3] / 2]; }
+
+// The layout at a window size and zoom: the scene keeps its room and shows A, B and C.
+async function layoutCheck(browser, flags, mode, name, viewport, scale) {
+  const ctx = await browser.newContext({ viewport, deviceScaleFactor: scale });
+  try {
+    const errors = [];
+    const { page } = await openPage(ctx, "", errors);
+    const s = await waitFor(page, (x) => x.t > 1.0 && x.layout.hinges, 90000, `${name}: the scene`);
+    const shot = await page.screenshot({ path: path.join(shots, `${name}-${mode}.png`) });
+    const [x, y, w, h] = s.layout.scene;
+    const inside = s.layout.hinges.every(([px, py]) => px > x && px < x + w && py > y && py < y + h);
+    const area = (w * h) / (viewport.width * viewport.height);
+    const region = [x, y, x + w, y + h].map((v) => Math.round(v * scale));
+    const hull = pixels(shot, (r, g, b) => Math.abs(r - 77) < 20 && Math.abs(g - 102) < 20 && Math.abs(b - 71) < 20, region);
+    const arm = pixels(shot, (r, g, b) => r > 200 && Math.abs(g - 160) < 30 && b < 70, region);
+    console.log(`  ${name}: ${s.layout.ppp} px/pt, scene ${w.toFixed(0)}x${h.toFixed(0)} pt (${(area * 100).toFixed(0)} % of the window), controls ${s.layout.controls}, metrics ${s.layout.metrics}`);
+    check(Math.abs(s.layout.ppp - scale) < 0.01, `${name}: the UI scale follows the zoom (${s.layout.ppp})`);
+    check(area > 0.25 && inside, `${name}: the scene keeps its room and shows A, B and C`);
+    check(hull * 1.0 > 800 * scale * scale && arm > 200 * scale * scale, `${name}: the robot is drawn (hull ${hull}, arm ${arm} pixels)`);
+    check(errors.length === 0, `${name}: no console errors${errors.length ? ": " + errors.join(" | ").slice(0, 300) : ""}`);
+  } finally {
+    await ctx.close();
+  }
+}
+
 for (const [mode, flags] of Object.entries(modes)) {
   console.log(`${mode}:`);
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), `mrarm-${mode}-`));
-  const ctx = await chromium.launchPersistentContext(dir, { executablePath: "/usr/bin/chromium", headless: true, args: [...common, ...flags], viewport: { width: 1280, height: 800 } });
+  const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", headless: true, args: [...common, ...flags] });
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   try {
     const errors = [];
     const { page, firstFrameMs, s } = await openPage(ctx, "?terrain.height=0.05&arm.c1=9000", errors);
@@ -98,7 +125,49 @@ for (const [mode, flags] of Object.entries(modes)) {
     check(hull > 1500 && arm > 300, `the robot is drawn (hull ${hull}, arm ${arm} pixels)`);
     check(sky > 20000 && frameBg > 40000 && lines > 200, `the scene and the plots are drawn (sky ${sky}, plot frames ${frameBg}, plot lines ${lines} pixels)`);
     check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ").slice(0, 500) : ""}`);
+
+    // a typed value commits on Enter, not on each keystroke
+    const c1 = later.widgets["arm.c1"];
+    const [fx, fy] = valueField(c1);
+    await page.mouse.click(fx, fy);
+    await page.waitForTimeout(500);
+    await page.keyboard.press("Control+A");
+    await page.keyboard.type("20000", { delay: 150 });
+    await page.waitForTimeout(800);
+    const typing = await state(page);
+    check(Math.abs(typing.params["arm.c1"] - 9000) < 1e-9, `typing does not apply (arm.c1 = ${typing.params["arm.c1"]} while typing 20000)`);
+    await page.keyboard.press("Enter");
+    const entered = await waitFor(page, (x) => Math.abs(x.params["arm.c1"] - 20000) < 1e-9, 10000, "arm.c1 = 20000 after Enter");
+    check(entered.metrics_note && entered.metrics_note.includes("arm.c1"), `Enter applies it and the metrics restart: ${entered.metrics_note}`);
+    // a value outside the valid range: the range error in the page's words, the run goes on
+    await page.mouse.click(fx, fy);
+    await page.waitForTimeout(500);
+    await page.keyboard.press("Control+A");
+    await page.keyboard.type("0");
+    await page.keyboard.press("Enter");
+    const refused = await waitFor(page, (x) => x.error, 10000, "the range error");
+    check(refused.error.includes("c1 [N m/rad] = 0 N m/rad is not allowed") && refused.run_state === "running" && refused.params["arm.c1"] === 20000,
+      `the range error is shown and the run goes on: "${refused.error}"`);
     await page.close();
+
+    // partial URL application: the bad key is reported and skipped, the good one applies
+    {
+      const e = [];
+      const { page: p } = await openPage(ctx, "?terrain.height=0.04&nonsense=1", e);
+      const st = await waitFor(p, (x) => x.frames > 2, 10000, "frames");
+      check(Math.abs(st.params["terrain.height"] - 0.04) < 1e-12 && st.messages.some((m) => m.includes("`nonsense` is not a setting")),
+        `a bad URL key is reported and skipped, the good one applies (${JSON.stringify(st.messages)})`);
+      await p.close();
+    }
+    // ?control.current1=2: the page shows both currents that run
+    {
+      const e = [];
+      const { page: p } = await openPage(ctx, "?control.current1=2", e);
+      const st = await waitFor(p, (x) => x.frames > 2, 10000, "frames");
+      check(st.running_current[0] === 2 && st.running_current[1] === 1 && st.one_current === false && st.widgets["control.current2"],
+        `with control.current1=2 both currents are shown (${st.running_current}, one current for both: ${st.one_current})`);
+      await p.close();
+    }
 
     // the damper current through the UI: the slider at 0 A, then at 2 A, over the same bump
     const rms = {};
@@ -115,11 +184,16 @@ for (const [mode, flags] of Object.entries(modes)) {
     check(rms["2 A"] < 0.85 * rms["0 A"], "moving the current slider changes the response");
     const frame = (await (async () => { const e = []; const { page: p } = await openPage(ctx, "", e); await p.waitForTimeout(4000); const st = await state(p); await p.close(); return st.frame_ms; })());
     console.log(`  app CPU time per frame: median ${frame[0].toFixed(2)} ms, p95 ${frame[1].toFixed(2)} ms`);
+    await ctx.close();
+
+    await layoutCheck(browser, flags, mode, "1024x700", { width: 1024, height: 700 }, 1);
+    // 150 % browser zoom of a 1280x800 window: 853x533 CSS pixels at 1.5 device pixels each
+    await layoutCheck(browser, flags, mode, "zoom150", { width: 853, height: 533 }, 1.5);
   } catch (e) {
     failed++;
     console.log(`  FAILED: ${e.message}`);
   } finally {
-    await ctx.close();
+    await browser.close();
   }
 }
 console.log(`${passed} passed, ${failed} failed`);
