@@ -161,10 +161,9 @@ impl Controls {
     /// A slider for one key; a change goes through [`Controls::set`].
     pub fn param(&mut self, ui: &mut egui::Ui, live: &mut LiveSim, key: &str, label: Option<&str>) {
         let Some(p) = params::find(key) else { return };
-        let values = params::Values::of(&live.scenario);
         let rejected = self.rejected.iter().find(|(k, _)| k == key).map(|r| r.1);
         let label = label.map_or_else(|| p.label(), str::to_string);
-        if let Some(v) = params::slider(ui, p, &label, &values, rejected, &mut self.rects) {
+        if let Some(v) = params::slider(ui, p, &label, &live.scenario, rejected, &mut self.rects) {
             self.set(live, &[(key, v)]);
         }
     }
@@ -173,11 +172,7 @@ impl Controls {
     /// page's words, the refused value stays visible in its slider, and the run goes on with the
     /// last valid setup.
     pub fn set(&mut self, live: &mut LiveSim, changes: &[(&str, f64)]) {
-        let overrides: Vec<String> = changes.iter().map(|(k, v)| format!("{k}={v:?}")).collect();
-        let result = live
-            .scenario
-            .with_overrides(&overrides)
-            .and_then(|s| live.apply(s));
+        let result = params::set(&live.scenario, changes).and_then(|s| live.apply(s));
         let key = changes[0].0;
         match result {
             Ok(()) => {
@@ -187,9 +182,7 @@ impl Controls {
                 }
             }
             Err(e) => {
-                let values = params::Values::of(&live.scenario);
-                let running = values
-                    .get(key)
+                let running = params::get(&live.scenario, key)
                     .map(|v| params::show_value(key, &format!("{v}")))
                     .unwrap_or_default();
                 let outcome = format!(

@@ -3,9 +3,10 @@
 //! two-mass oscillator).
 
 use super::controls::Controls;
-use super::params::{self, Values};
+use super::params;
 use super::runner::LiveSim;
-use crate::sim::scenario::{DamperModel, Law, ModelKind, ProfileKind, Switching};
+use crate::sim::damper::DamperModel;
+use crate::sim::scenario::{DamperConfig, Law, ModelKind, ProfileKind, Switching};
 use eframe::egui;
 
 /// Whether a damper model has a coil (an MR damper).
@@ -43,25 +44,25 @@ pub fn ui(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim) {
                 let mut s = live.scenario.clone();
                 for (k, d) in [&mut s.damper1, &mut s.damper2].into_iter().enumerate() {
                     let at = if k == 0 { "A, shoulder" } else { "B, elbow" };
-                    damper_model_combo(ui, &format!("damper {} ({at})", k + 1), &mut d.model);
+                    damper_model_combo(ui, &format!("damper {} ({at})", k + 1), d);
                 }
                 if s != live.scenario {
                     c.apply(live, s);
                 }
                 let mr = [
-                    is_mr(live.scenario.damper1.model),
-                    is_mr(live.scenario.damper2.model),
+                    is_mr(live.scenario.damper1.model()),
+                    is_mr(live.scenario.damper2.model()),
                 ];
                 control(c, ui, live, mr);
             });
     } else {
         ui.label("Two-mass oscillator (paper Fig. 3)");
         let mut s = live.scenario.clone();
-        damper_model_combo(ui, "damper", &mut s.quarter_car.damper.model);
+        damper_model_combo(ui, "damper", &mut s.quarter_car.damper);
         if s != live.scenario {
             c.apply(live, s);
         }
-        let m = live.scenario.quarter_car.damper.model;
+        let m = live.scenario.quarter_car.damper.model();
         if m == DamperModel::Viscous {
             c.param(ui, live, params::QC_DAMPING, None);
         }
@@ -90,20 +91,18 @@ fn road(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim) {
     c.param(ui, live, params::SPEED, None);
 }
 
-fn damper_model_combo(ui: &mut egui::Ui, label: &str, m: &mut DamperModel) {
+fn damper_model_combo(ui: &mut egui::Ui, label: &str, d: &mut DamperConfig) {
+    let mut m = d.model();
     egui::ComboBox::from_label(label)
-        .selected_text(model_name(*m))
+        .selected_text(model_name(m))
         .show_ui(ui, |ui| {
-            for x in [
-                DamperModel::Bingham,
-                DamperModel::BoucWen,
-                DamperModel::Maxwell,
-                DamperModel::Viscous,
-                DamperModel::None,
-            ] {
-                ui.selectable_value(m, x, model_name(x));
+            for x in DamperModel::ALL {
+                ui.selectable_value(&mut m, x, model_name(x));
             }
         });
+    if m != d.model() {
+        d.damper.kind = d.damper.kind.switched_to(m);
+    }
 }
 
 /// The control law and its settings, for the MR dampers `mr` (at A, at B) that run.
@@ -169,10 +168,9 @@ fn control(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim, mr: [bool; 2
 /// The constant currents: one slider per MR damper, or one for both. "One current for both" is
 /// only on while both run at the same current; ticking it gives damper 2 the current of damper 1.
 fn currents(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim, mr: [bool; 2]) {
-    let values = Values::of(&live.scenario);
     let (i1, i2) = (
-        values.get(params::CURRENT1).unwrap_or(0.0),
-        values.get(params::CURRENT2).unwrap_or(0.0),
+        params::get(&live.scenario, params::CURRENT1).unwrap_or(0.0),
+        params::get(&live.scenario, params::CURRENT2).unwrap_or(0.0),
     );
     if !(mr[0] && mr[1]) {
         let key = if mr[0] {
@@ -201,14 +199,13 @@ fn currents(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim, mr: [bool; 
         let Some(p) = params::find(params::CURRENT1) else {
             return;
         };
-        let values = Values::of(&live.scenario);
-        let label = format!("current I [{}]", p.unit);
+        let label = format!("current I [{}]", p.unit());
         let rejected = c
             .rejected
             .iter()
             .find(|(k, _)| k == params::CURRENT1)
             .map(|r| r.1);
-        if let Some(v) = params::slider(ui, p, &label, &values, rejected, &mut c.rects) {
+        if let Some(v) = params::slider(ui, p, &label, &live.scenario, rejected, &mut c.rects) {
             c.set(live, &[(params::CURRENT1, v), (params::CURRENT2, v)]);
         }
     } else {

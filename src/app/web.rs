@@ -157,10 +157,14 @@ pub fn state(app: &MrArmApp) -> serde_json::Value {
         .iter()
         .map(|(k, r)| (k.clone(), rect(r)))
         .collect();
-    let values = params::Values::of(&live.scenario);
     let params: serde_json::Map<String, serde_json::Value> = params::PARAMS
         .iter()
-        .filter_map(|p| Some((p.key.to_string(), serde_json::json!(values.get(p.key)?))))
+        .filter_map(|p| {
+            Some((
+                p.key.to_string(),
+                serde_json::json!(params::get(&live.scenario, p.key)?),
+            ))
+        })
         .collect();
     let band = live.scenario.sim.settle_band;
     let last = live.last_run.as_ref().map(|r| {
