@@ -3,6 +3,7 @@
 //! metrics of the run in progress and of the last complete run, and the messages for the user.
 
 use super::messages::{Messages, Offer};
+use super::params;
 use crate::presets;
 use crate::sim::metrics::{Metrics, Summary};
 use crate::sim::outputs::Sample;
@@ -309,7 +310,7 @@ impl LiveSim {
 }
 
 /// Scenario keys whose change does not alter the physics of the run in progress.
-const NOT_PHYSICS: &[&str] = &["name", "sim.duration", "sim.output_rate"];
+const NOT_PHYSICS: &[&str] = &[params::NAME, params::DURATION, params::OUTPUT_RATE];
 
 /// The dotted keys whose values differ between two scenarios.
 pub fn changed_keys(a: &Scenario, b: &Scenario) -> Vec<String> {
