@@ -47,6 +47,8 @@ pub struct MrArmApp {
     pub shown: layout::Shown,
     /// Physical pixels per point in the last frame (browser zoom times the UI scale).
     pub pixels_per_point: f32,
+    /// The window's size in points in the last frame.
+    pub screen: egui::Vec2,
     /// CPU time of recent frames.
     pub frame_times: FrameTimes,
     /// Simulated seconds per wall-clock second in the last frame.
@@ -82,6 +84,7 @@ impl MrArmApp {
             scene_layout: SceneLayout::default(),
             shown: layout::Shown::default(),
             pixels_per_point: 1.0,
+            screen: egui::Vec2::ZERO,
             frame_times: FrameTimes::default(),
             realtime_factor: 0.0,
             frames: 0,
@@ -163,6 +166,7 @@ impl eframe::App for MrArmApp {
         let shown = self.layout.shown(screen);
         self.shown = shown;
         self.pixels_per_point = ui.ctx().pixels_per_point();
+        self.screen = screen;
         egui::Panel::top("bar").show(ui, |ui| layout::top_bar(self, ui, shown));
         if shown.controls {
             egui::Panel::left("controls")

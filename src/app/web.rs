@@ -199,6 +199,7 @@ pub fn state(app: &MrArmApp) -> serde_json::Value {
             "controls": app.shown.controls,
             "metrics": app.shown.metrics,
             "ppp": app.pixels_per_point,
+            "screen": [app.screen.x, app.screen.y],
             "scene": rect(&sl.rect),
             "hinges": sl.hinges.map(|h| h.map(|p| [p.x, p.y])),
             "plots_maximised": app.layout.plots_maximised,

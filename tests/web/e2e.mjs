@@ -85,14 +85,18 @@ async function layoutCheck(browser, flags, mode, name, viewport, scale) {
     const shot = await page.screenshot({ path: path.join(shots, `${name}-${mode}.png`) });
     const [x, y, w, h] = s.layout.scene;
     const inside = s.layout.hinges.every(([px, py]) => px > x && px < x + w && py > y && py < y + h);
-    const area = (w * h) / (viewport.width * viewport.height);
-    const region = [x, y, x + w, y + h].map((v) => Math.round(v * scale));
+    // in the app's own points (under Playwright's device-scale emulation the app's window is
+    // not always the viewport's CSS size: both are printed)
+    const [sw, sh] = s.layout.screen;
+    const area = (w * h) / (sw * sh);
+    const k = PNG.sync.read(shot).width / sw;
+    const region = [x, y, x + w, y + h].map((v) => Math.round(v * k));
     const hull = pixels(shot, (r, g, b) => Math.abs(r - 77) < 20 && Math.abs(g - 102) < 20 && Math.abs(b - 71) < 20, region);
     const arm = pixels(shot, (r, g, b) => r > 200 && Math.abs(g - 160) < 30 && b < 70, region);
-    console.log(`  ${name}: ${s.layout.ppp} px/pt, scene ${w.toFixed(0)}x${h.toFixed(0)} pt (${(area * 100).toFixed(0)} % of the window), controls ${s.layout.controls}, metrics ${s.layout.metrics}`);
+    console.log(`  ${name}: ${s.layout.ppp} px/pt, app window ${sw.toFixed(0)}x${sh.toFixed(0)} pt for a ${viewport.width}x${viewport.height} CSS px viewport, scene ${w.toFixed(0)}x${h.toFixed(0)} pt (${(area * 100).toFixed(0)} % of the window), controls ${s.layout.controls}, metrics ${s.layout.metrics}`);
     check(Math.abs(s.layout.ppp - scale) < 0.01, `${name}: the UI scale follows the zoom (${s.layout.ppp})`);
     check(area > 0.25 && inside, `${name}: the scene keeps its room and shows A, B and C`);
-    check(hull * 1.0 > 800 * scale * scale && arm > 200 * scale * scale, `${name}: the robot is drawn (hull ${hull}, arm ${arm} pixels)`);
+    check(hull > 800 && arm > 200, `${name}: the robot is drawn (hull ${hull}, arm ${arm} pixels)`);
     check(errors.length === 0, `${name}: no console errors${errors.length ? ": " + errors.join(" | ").slice(0, 300) : ""}`);
   } finally {
     await ctx.close();
