@@ -4,6 +4,19 @@
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
     use clap::Parser;
+    // a closed pipe (`mrarm keys | head`) ends the output quietly, as with other Unix tools
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let text = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .unwrap_or("");
+        if text.contains("failed printing to stdout") && text.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default_hook(info);
+    }));
     let cli = mrarm::cli::Cli::parse();
     #[cfg(feature = "app")]
     if cli.command.is_none() {
@@ -47,7 +60,7 @@ pub fn mrarm_state() -> String {
     mrarm::app::web::state_json()
 }
 
-/// Test hook (browser): sets a scenario key, e.g. `mrarm_set("control.current1", "2.0")`.
+/// Test hook (browser): sets a scenario key to a value in TOML syntax (see `mrarm keys`).
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn mrarm_set(key: &str, value: &str) {

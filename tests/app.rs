@@ -298,7 +298,11 @@ fn a_bad_url_key_is_reported_and_skipped_while_the_good_ones_apply() {
         "the good key before the bad ones applies"
     );
     assert_eq!(s.arm.c2, 6000.0, "the good key after the bad ones applies");
-    assert_eq!(s.arm.c1, 10_000.0, "the bad value is skipped");
+    let default_c1 = mrarm::app::runner::LiveSim::default_preset()
+        .scenario
+        .arm
+        .c1;
+    assert_eq!(s.arm.c1, default_c1, "the bad value is skipped");
     let text = messages(&h);
     assert!(
         text.contains("`nonsense` is not a setting of the simulator")

@@ -28,6 +28,15 @@ fn default_with(overrides: &[&str]) -> String {
     err_of(presets::find("default").unwrap().text, overrides, &[])
 }
 
+/// The message names `key` with exactly `value` as the rejected value.
+fn assert_rejects(msg: &str, key: &str, value: &str) {
+    let expect = format!("`{key}`: {value} (allowed:");
+    assert!(
+        msg.contains(&expect),
+        "message `{msg}` does not reject `{key}` = {value}"
+    );
+}
+
 fn assert_names(msg: &str, parts: &[&str]) {
     for p in parts {
         assert!(msg.contains(p), "message `{msg}` does not name `{p}`");
@@ -59,11 +68,14 @@ fn negative_mass() {
         &default_with(&["chassis.mass=-5"]),
         &["chassis.mass", "-5", "0 < value"],
     );
+    assert_rejects(&default_with(&["chassis.mass=-5"]), "chassis.mass", "-5");
 }
 
 #[test]
 fn zero_gap() {
-    assert_names(&default_with(&["damper1.gap=0"]), &["damper1.gap", "0"]);
+    let msg = default_with(&["damper1.gap=0"]);
+    assert_rejects(&msg, "damper1.gap", "0");
+    assert_names(&msg, &["0 < value <= 0.01 m"]);
 }
 
 #[test]
@@ -76,17 +88,19 @@ fn rod_wider_than_piston() {
 
 #[test]
 fn zero_duration() {
-    assert_names(&default_with(&["sim.duration=0"]), &["sim.duration", "0"]);
+    let msg = default_with(&["sim.duration=0"]);
+    assert_rejects(&msg, "sim.duration", "0");
+    assert_names(&msg, &["0 < value <= 3600 s"]);
 }
 
 #[test]
 fn nan_in_a_file() {
-    assert_names(&err_of("[arm]\nc1 = nan\n", &[], &[]), &["arm.c1", "NaN"]);
+    assert_rejects(&err_of("[arm]\nc1 = nan\n", &[], &[]), "arm.c1", "NaN");
 }
 
 #[test]
 fn infinite_stiffness() {
-    assert_names(&default_with(&["arm.c2=inf"]), &["arm.c2", "inf"]);
+    assert_rejects(&default_with(&["arm.c2=inf"]), "arm.c2", "inf");
 }
 
 #[test]
@@ -211,13 +225,14 @@ fn a_step_beyond_the_stability_limit_is_refused() {
 
 #[test]
 fn a_diverging_run_stops_with_a_clear_error() {
-    // a Bouc-Wen damper with a hundred times the published A: its evolutionary variable is far
-    // too stiff for a 1 ms step (the automatic step would be 1e-4 s)
+    // a Bouc-Wen damper with a hundred times the published gamma and beta: in motion its
+    // evolutionary variable is far too stiff for a fixed 1 ms step (the automatic step follows it)
     let p = presets::find("default").unwrap();
     let o = vec![
         "sim.dt=0.001".to_string(),
         "damper1.model=bouc-wen".to_string(),
-        "damper1.a=3e4".to_string(),
+        "damper1.gamma=3.63e8".to_string(),
+        "damper1.beta=3.63e8".to_string(),
     ];
     let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();
     let model = Model::build(&s, &presets::read_data).unwrap();
@@ -232,4 +247,52 @@ fn a_step_higher_than_the_wheel_radius() {
         &default_with(&["terrain.height=0.08"]),
         &["terrain.height", "0.08", "wheel_radius"],
     );
+}
+
+#[test]
+fn a_model_too_stiff_for_the_smallest_step_names_the_stiff_key() {
+    let msg = default_with(&["chassis.wheel_mass=1e-5"]);
+    assert_rejects(&msg, "chassis.wheel_mass", "0.00001");
+    assert_names(&msg, &["too stiff", "1e-6 s"]);
+    let msg = default_with(&["damper2.smooth_velocity=1e-9"]);
+    assert_rejects(&msg, "damper2.smooth_velocity", "0.000000001");
+}
+
+#[test]
+fn a_road_grid_too_large_is_refused_with_its_estimate() {
+    let msg = default_with(&["chassis.wheel_radius=1e-6", "terrain.profile=iso8608"]);
+    assert_rejects(&msg, "chassis.wheel_radius", "0.000001");
+    assert_names(&msg, &["road nodes", "this needs 1.54e8"]);
+}
+
+#[test]
+fn too_many_steps_are_refused_before_running() {
+    let msg = default_with(&["sim.duration=3600", "chassis.wheel_mass=0.01"]);
+    assert_rejects(&msg, "sim.duration", "3600");
+    assert_names(&msg, &["integration steps", "shorten the run"]);
+}
+
+#[test]
+fn a_run_that_would_keep_too_many_samples_is_refused() {
+    let model = mrarm::sim::Model::build(
+        &Scenario::from_toml_with_overrides(
+            presets::find("default").unwrap().text,
+            "default",
+            &["sim.duration=600".into(), "sim.output_rate=10000".into()],
+        )
+        .unwrap(),
+        &presets::read_data,
+    )
+    .unwrap();
+    let e = mrarm::sim::run(model, true, &mut |_| {})
+        .unwrap_err()
+        .to_string();
+    assert_rejects(&e, "sim.output_rate", "10000");
+    assert_names(&e, &["kept in memory", "--out"]);
+}
+
+#[test]
+fn a_very_deep_key_is_refused_without_overflowing() {
+    let deep = format!("{}=1", vec!["a"; 100_000].join("."));
+    assert_names(&default_with(&[&deep]), &["at most 4 parts"]);
 }

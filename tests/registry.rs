@@ -98,7 +98,7 @@ fn defaults_lie_inside_their_bounds_and_slider_ranges_inside_the_valid_range() {
             for v in [ui.lo, ui.hi] {
                 let lo_ok = match p.info.min {
                     Bound::None => true,
-                    Bound::Open(m) => v > m || (v == m && ui.lo == v && false),
+                    Bound::Open(m) => v > m,
                     Bound::Closed(m) => v >= m,
                 };
                 let hi_ok = match p.info.max {
@@ -113,7 +113,9 @@ fn defaults_lie_inside_their_bounds_and_slider_ranges_inside_the_valid_range() {
                 );
             }
         }
-        if let Kind::Choice(_) = p.info.kind {
+        // a choice is either optional (its default depends on other keys, e.g. sim.coupling on
+        // chassis.motion) or has a text default
+        if let (Kind::Choice(_), false) = (p.info.kind, p.info.default == DefaultValue::Absent) {
             let DefaultValue::Text(d) = p.info.default else {
                 panic!("{}: a choice needs a text default", p.key)
             };
@@ -221,4 +223,52 @@ fn a_damper_table_round_trips_through_its_flat_form() {
         let back = DamperConfig::from_table(d.to_table()).unwrap();
         assert_eq!(back, d, "{m:?}");
     }
+}
+
+#[test]
+fn the_oscillator_refuses_the_chassis_keys_it_no_longer_reads() {
+    let text = "model = \"quarter-car\"\n[chassis]\nspeed = 1.2\n";
+    let e = Scenario::from_toml_str(text, "t.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("chassis.speed") && e.contains("quarter_car.speed") && e.contains("1.2"),
+        "{e}"
+    );
+    let text = "model = \"quarter-car\"\n[quarter_car]\nspeed = 1.2\nwheel_radius = 0.1\n";
+    let s = Scenario::from_toml_str(text, "t.toml").unwrap();
+    let model = mrarm::sim::Model::build(&s, &|_| Ok(String::new())).unwrap();
+    match &model.plant {
+        mrarm::sim::plant::Plant::QuarterCar(q) => {
+            assert_eq!((q.speed, q.wheel_radius), (1.2, 0.1))
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn no_key_is_spelled_outside_the_registry() {
+    let mut files = vec![std::path::PathBuf::from("src")];
+    let mut found = Vec::new();
+    while let Some(p) = files.pop() {
+        if p.is_dir() {
+            if p.ends_with("registry") {
+                continue;
+            }
+            for e in std::fs::read_dir(&p).unwrap() {
+                files.push(e.unwrap().path());
+            }
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            let text = std::fs::read_to_string(&p).unwrap();
+            for k in registry::all().iter().filter(|k| k.key.contains('.')) {
+                if text.contains(&format!("\"{}\"", k.key)) {
+                    found.push(format!("{} in {}", k.key, p.display()));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "keys spelled outside the registry: {found:?}"
+    );
 }

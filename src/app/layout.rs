@@ -124,7 +124,7 @@ pub fn top_bar(app: &mut MrArmApp, ui: &mut egui::Ui, shown: Shown) {
             }
             ui.label(format!("t = {:.2} s", live.sim.time()));
         }
-        if !shown.metrics && app.live.model().quarter_car.is_none() {
+        if !shown.metrics && app.live.model().plant.has_arm() {
             ui.separator();
             let s = app.live.summary();
             ui.label(format!(

@@ -85,7 +85,7 @@ pub fn ui(ui: &mut egui::Ui, live: &mut LiveSim, view: &mut ViewState) {
                 ui.label(last.as_ref().map_or("-".into(), f));
                 ui.end_row();
             };
-            if live.model().quarter_car.is_some() {
+            if !live.model().plant.has_arm() {
                 row(
                     "rms body acc.",
                     "RMS acceleration of the sprung mass",
@@ -131,7 +131,7 @@ pub fn ui(ui: &mut egui::Ui, live: &mut LiveSim, view: &mut ViewState) {
     }
     ui.separator();
     ui.heading("view");
-    if live.model().quarter_car.is_none() {
+    if live.model().plant.has_arm() {
         ui.add(
             egui::Slider::new(&mut view.magnification, 1.0..=50.0)
                 .logarithmic(true)

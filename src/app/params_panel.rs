@@ -13,7 +13,10 @@ use eframe::egui;
 pub fn is_mr(m: DamperModel) -> bool {
     matches!(
         m,
-        DamperModel::Bingham | DamperModel::BoucWen | DamperModel::Maxwell
+        DamperModel::Bingham
+            | DamperModel::BoucWen
+            | DamperModel::Maxwell
+            | DamperModel::RotaryShear
     )
 }
 
@@ -229,6 +232,7 @@ fn model_name(m: DamperModel) -> &'static str {
         DamperModel::Maxwell => "maxwell (MR)",
         DamperModel::Viscous => "viscous",
         DamperModel::None => "none",
+        DamperModel::RotaryShear => "rotary-shear (MR)",
     }
 }
 

@@ -22,7 +22,7 @@ pub struct Plots;
 
 fn panels(live: &LiveSim) -> Vec<Panel> {
     let model = live.model();
-    if model.quarter_car.is_some() {
+    if !model.plant.has_arm() {
         let mut v = vec![
             Panel {
                 title: "displacements",

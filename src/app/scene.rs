@@ -101,7 +101,7 @@ pub fn damper_color(f: f64, scale: f64) -> [f32; 4] {
 
 /// Where the camera should look at this sample [m]: above the hull, or the quarter car's body.
 pub fn focus(model: &Model, s: &Sample) -> [f64; 2] {
-    if model.quarter_car.is_some() {
+    if !model.plant.has_arm() {
         return [s.x_a, 0.35];
     }
     let ch = &model.chassis;
@@ -115,7 +115,7 @@ pub fn focus(model: &Model, s: &Sample) -> [f64; 2] {
 /// nominal arm) or the two-mass oscillator at this sample, with a margin: what "fit" frames.
 pub fn bounds(model: &Model, s: &Sample) -> [f64; 4] {
     let r = model.chassis.wheel_radius;
-    if model.quarter_car.is_some() {
+    if !model.plant.has_arm() {
         return [s.x_a - 0.45, -0.05, s.x_a + 0.45, r + 0.55];
     }
     let ch = &model.chassis;
@@ -140,7 +140,7 @@ pub fn bounds(model: &Model, s: &Sample) -> [f64; 4] {
 
 /// The arm's hinges as drawn (deviations magnified): A, B, C [m]; `None` for the oscillator.
 pub fn hinges(model: &Model, s: &Sample, magnification: f64) -> Option<[[f64; 2]; 3]> {
-    if model.quarter_car.is_some() {
+    if !model.plant.has_arm() {
         return None;
     }
     let a = [s.x_a, model.hinge_height() + s.z_a];
@@ -158,7 +158,7 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         opt.x_range,
         &mut sc,
     );
-    if model.quarter_car.is_some() {
+    if !model.plant.has_arm() {
         quarter_car(model, s, &mut sc);
         return sc;
     }

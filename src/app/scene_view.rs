@@ -105,7 +105,7 @@ impl MrArmApp {
             zoom = fit;
         }
         let center = center_of(self.view.pan);
-        let quarter = model.quarter_car.is_some();
+        let quarter = !model.plant.has_arm();
         let half_w = rect.width() as f64 / zoom as f64 * 0.5;
         let opts = ViewOptions {
             magnification: if quarter {

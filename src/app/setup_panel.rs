@@ -112,7 +112,7 @@ pub fn open_text(live: &mut LiveSim, name: &str, text: &str) {
     if file.to_ascii_lowercase().ends_with(".csv") {
         let mut s = live.scenario.clone();
         s.chassis.motion = Some(file.clone());
-        s.sim.coupling = Coupling::OneWay;
+        s.sim.coupling = Some(Coupling::OneWay);
         let data = vec![(file.clone(), text.to_string())];
         let end = parse_numeric_csv(text, &file)
             .ok()

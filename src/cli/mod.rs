@@ -1,6 +1,8 @@
 //! The `mrarm` command line: batch runs, damper characterisation, preset listing.
 
+mod choice;
 mod damper;
+mod design;
 mod files;
 mod fluid;
 mod frf;
@@ -9,6 +11,7 @@ mod keys;
 mod laws;
 mod modes;
 mod presets;
+pub mod report;
 mod simulate;
 mod sweep;
 pub mod table;
@@ -45,8 +48,12 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// The yield stress of an MR fluid against the field (paper Fig. 8).
     Fluid(fluid::FluidArgs),
+    /// Size an MR damper for force targets in a given space and write its [damperN] table.
+    Design(design::DesignArgs),
     /// Compare every control law with passive-off and passive-on on three bumps (Markdown).
     Laws(laws::LawsArgs),
+    /// Print a result table that the README or docs quote (paper, coupling, stiffness, laws, accuracy).
+    Report(report::ReportArgs),
 }
 
 /// Runs the command line; returns the process exit code.
@@ -55,8 +62,14 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Simulate(a)) => simulate::run(&a),
         Some(Command::Damper(a)) => damper::run(&a),
         Some(Command::Presets) => presets::run(),
+        Some(Command::Design(a)) => match design::run(&a) {
+            Ok(true) => Ok(()),
+            Ok(false) => return 3,
+            Err(e) => Err(e),
+        },
         Some(Command::Keys(a)) => keys::run(&a),
         Some(Command::Laws(a)) => laws::run_laws(&a),
+        Some(Command::Report(a)) => report::run_report(&a),
         Some(Command::Fluid(a)) => fluid::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Modes(a)) => modes::run(&a),

@@ -1,14 +1,13 @@
 //! `mrarm simulate`.
 
-use super::files::{load_model, write_file};
+use super::files::{load_model, write_file, CsvFile};
 use super::table::{format_table, num};
 use crate::sim::error::SimResult;
 use crate::sim::metrics::Summary;
 use crate::sim::outputs::Sample;
 use crate::sim::run as sim_run;
 use clap::Args;
-use std::fmt::Write as _;
-use std::io::IsTerminal;
+
 use std::path::PathBuf;
 
 /// Arguments of `mrarm simulate`.
@@ -31,49 +30,52 @@ pub struct SimulateArgs {
 pub fn run(a: &SimulateArgs) -> SimResult<()> {
     let model = load_model(&a.scenario, &a.set)?;
     let columns = Sample::columns_of(&model);
-    let quarter_car = model.quarter_car.is_some();
-    let show_progress = std::io::stderr().is_terminal() && model.scenario.sim.duration >= 60.0;
-    let result = sim_run::run(model, a.out.is_some(), &mut |f| {
-        if show_progress {
-            eprint!("\rsimulating: {:3.0} %", f * 100.0);
-            if f >= 1.0 {
-                eprintln!();
+    let table = model.plant.columns(&model);
+    // indicatif draws only on a terminal; short runs finish before it would show
+    let bar = indicatif::ProgressBar::new(1000);
+    if model.scenario.sim.duration < 60.0 {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("simulating {bar:40} {percent:>3} % (eta {eta})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    // the time series streams to disk: memory stays flat however long the run
+    let mut csv = match &a.out {
+        Some(path) => Some(CsvFile::create(path, &columns)?),
+        None => None,
+    };
+    let mut failed = None;
+    let result = sim_run::run_streaming(
+        model,
+        &mut |x| {
+            if let (Some(w), None) = (csv.as_mut(), &failed) {
+                if let Err(e) = w.row(table.iter().map(|c| c.value(x))) {
+                    failed = Some(e);
+                }
             }
-        }
-    })?;
-    if let Some(path) = &a.out {
-        write_file(
-            path,
-            &csv_text(
-                &columns,
-                result.samples.iter().map(|x| x.values_of(quarter_car)),
-            ),
-        )?;
+        },
+        &mut |f| bar.set_position((f * 1000.0) as u64),
+    );
+    bar.finish_and_clear();
+    let summary = result?;
+    for w in &summary.warnings {
+        eprintln!("warning: {w}");
+    }
+    if let Some(e) = failed {
+        return Err(e);
+    }
+    if let Some(w) = csv {
+        w.finish()?;
     }
     if let Some(path) = &a.summary {
-        let json = serde_json::to_string_pretty(&result.summary).unwrap_or_default();
+        let json = serde_json::to_string_pretty(&summary).unwrap_or_default();
         write_file(path, &(json + "\n"))?;
     }
     if a.out.is_none() && a.summary.is_none() {
-        print!("{}", summary_table(&result.summary));
+        print!("{}", summary_table(&summary));
     }
     Ok(())
-}
-
-/// CSV text: a header, then one row per value vector.
-pub fn csv_text(columns: &[String], rows: impl Iterator<Item = Vec<f64>>) -> String {
-    let mut s = columns.join(",");
-    s.push('\n');
-    for values in rows {
-        for (i, v) in values.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
-            }
-            let _ = write!(s, "{v}");
-        }
-        s.push('\n');
-    }
-    s
 }
 
 /// The summary as a readable table.
@@ -122,6 +124,11 @@ pub fn summary_table(s: &Summary) -> String {
         ("peak |dC_z|".into(), mm(s.peak_d_c_z), "mm".into()),
         ("rms |dB|".into(), mm(s.rms_d_b), "mm".into()),
         ("peak |dB|".into(), mm(s.peak_d_b), "mm".into()),
+        (
+            "residual |dC|".into(),
+            mm(s.residual_d_c),
+            "mm  (mean over the last second)".into(),
+        ),
         (
             "settling time C".into(),
             num(s.settling_time_c),

@@ -12,7 +12,7 @@ use crate::sim::model::{Model, ReadFile};
 use crate::sim::outputs::Sample;
 use crate::sim::rhs::{rhs, Probe};
 use crate::sim::run::Simulation;
-use crate::sim::scenario::{ModelKind, ProfileKind, Scenario};
+use crate::sim::scenario::{ProfileKind, Scenario};
 use crate::sim::state::MAX_STATES;
 use nalgebra::{Complex, DVector};
 
@@ -33,14 +33,24 @@ pub enum Input {
 }
 
 impl Input {
+    /// Every input.
+    pub const ALL: [Input; 3] = [Input::ZA, Input::Theta, Input::Road];
+
+    /// Its name: `z_A`, `theta` or `road`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Input::ZA => "z_A",
+            Input::Theta => "theta",
+            Input::Road => "road",
+        }
+    }
+
     /// Parses `z_A`, `theta` or `road`.
     pub fn parse(s: &str) -> SimResult<Input> {
-        match s {
-            "z_A" => Ok(Input::ZA),
-            "theta" => Ok(Input::Theta),
-            "road" => Ok(Input::Road),
-            _ => Err(SimError::invalid("--input", s, "z_A, theta or road")),
-        }
+        Input::ALL
+            .into_iter()
+            .find(|i| i.name() == s)
+            .ok_or_else(|| SimError::invalid("--input", s, "z_A, theta or road"))
     }
 
     /// Whether the arm sits on a still hull for this input.
@@ -105,7 +115,7 @@ pub fn linear_frf(
     read: ReadFile,
 ) -> SimResult<Vec<FrfPoint>> {
     let model = linear_model(s, v_eq, input.fixed_hull(), read)?;
-    let lin = linearize(&model);
+    let lin = linearize(&model)?;
     let n = lin.pos.len();
     let c = output_row(&model, &lin.names, output)?;
     // input columns: d(accelerations)/d(input and its derivatives)
@@ -162,26 +172,9 @@ pub fn linear_frf(
                 b[n + 1] = col[1];
             }
             Input::Road => {
-                let speed = model.chassis.speed;
-                if let Some(q) = &model.quarter_car {
-                    b[n + 1] = Complex::new(q.k_t / q.m_u, 0.0);
-                } else {
-                    let ch = &model.chassis;
-                    let front = ch.stations.iter().cloned().fold(f64::MIN, f64::max);
-                    for i in 0..model.layout.wheels {
-                        let delay = if speed > 0.0 {
-                            (front - ch.stations[i]) / speed
-                        } else {
-                            0.0
-                        };
-                        let gain = Complex::new(ch.k_t, w * ch.c_t) / ch.wheel_mass;
-                        let j = lin
-                            .names
-                            .iter()
-                            .position(|x| *x == format!("z_w{}", i + 1))
-                            .unwrap_or(0);
-                        b[n + j] = gain * Complex::from_polar(1.0, -w * delay);
-                    }
+                for (dof, gain) in model.plant.road_input(&model, w) {
+                    let j = lin.names.iter().position(|x| *x == dof).unwrap_or(0);
+                    b[n + j] = gain;
                 }
             }
         }
@@ -227,12 +220,23 @@ pub fn nonlinear_frf(
     if !OUTPUTS.contains(&output) {
         return Err(SimError::invalid("--output", output, OUTPUTS.join(", ")));
     }
+    let run_length = |f: f64| (3.0f64).max(20.0 / f) + 10.0 / f;
+    // the runs' work up front: their simulated time over the model's step
+    let dt = Model::build(s, read)?.dt;
+    let total: f64 = fs.iter().map(|&f| run_length(f) / dt).sum();
+    crate::sim::budget::within(
+        "--fmin",
+        fs.iter().cloned().fold(f64::INFINITY, f64::min),
+        "integration steps over all stepped sines",
+        total,
+        crate::sim::budget::MAX_RIG_STEPS,
+        &format!("each frequency runs 20 periods to settle and 10 to measure at a step of {dt:.1e} s: raise --fmin or use fewer --points"),
+    )?;
     let mut out = vec![];
     for &f in fs {
         let w = std::f64::consts::TAU * f;
-        let cycles = 10.0;
         let settle = (3.0f64).max(20.0 / f);
-        let duration = settle + cycles / f;
+        let duration = run_length(f);
         let mut sc = s.clone();
         sc.sim.duration = duration;
         sc.sim.output_rate = (f * 200.0).clamp(200.0, 20_000.0);
@@ -241,7 +245,9 @@ pub fn nonlinear_frf(
         match input {
             Input::ZA | Input::Theta => {
                 let pts = ((duration * f * 100.0).ceil() as usize).max(400);
-                let mut t = String::from("t,z_A,theta\n");
+                // an explicit x_A keeps hinge A still: theta turns the arm about A, as in the
+                // linear response (without the column x_A would follow the hull's pitch about O)
+                let mut t = String::from("t,z_A,theta,x_A\n");
                 for k in 0..=pts {
                     let tk = duration * k as f64 / pts as f64;
                     let v = amplitude * (w * tk).sin();
@@ -250,17 +256,17 @@ pub fn nonlinear_frf(
                     } else {
                         (0.0, v)
                     };
-                    t.push_str(&format!("{tk},{z},{th}\n"));
+                    t.push_str(&format!("{tk},{z},{th},0\n"));
                 }
                 motion_text = t;
                 sc.chassis.motion = Some(crate::sim::linear::FIXED.into());
                 sc.terrain.profile = ProfileKind::Flat;
             }
             Input::Road => {
-                let v = sc.chassis.speed;
+                let v = crate::sim::plant::speed(&sc);
                 if v <= 0.0 {
                     return Err(SimError::invalid(
-                        "chassis.speed",
+                        crate::sim::plant::speed_key(&sc),
                         v,
                         "> 0 for a road input",
                     ));
@@ -270,11 +276,7 @@ pub fn nonlinear_frf(
                 sc.terrain.amplitude = amplitude;
                 sc.terrain.wavelength = v / f;
                 sc.terrain.start = -100.0;
-                let front = if sc.model == ModelKind::QuarterCar {
-                    0.0
-                } else {
-                    sc.chassis.wheel_x.iter().cloned().fold(f64::MIN, f64::max)
-                };
+                let front = crate::sim::plant::front_contact_x(&sc);
                 // the road under the front wheel: amplitude sin(w t + 2 pi (front - start) / wavelength)
                 phase0 = std::f64::consts::TAU * (front - sc.terrain.start) / sc.terrain.wavelength;
             }

@@ -10,6 +10,7 @@ use crate::sim::damper::thermal::Thermal;
 use crate::sim::damper::{Damper, DamperKind, Viscous};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::model::Model;
+use crate::sim::registry::DAMPER_TABLES;
 use crate::sim::rhs::{rhs, Probe};
 use crate::sim::scenario::{DamperConfig, ProfileKind, Scenario};
 use crate::sim::state::MAX_STATES;
@@ -27,6 +28,21 @@ pub fn equivalent_damping(d: &Damper, v: f64, i: f64) -> f64 {
         })
         .sum();
     sum * std::f64::consts::TAU / n as f64 / (std::f64::consts::PI * v)
+}
+
+/// Equivalent viscous coefficient [N s/m] of a robot's damper at rod speed `v` [m/s]: a damper
+/// that acts on its joint directly (rotary shear) is linearised at the joint rate `v / lever`
+/// and referred to the mounting, so that the viscous damper that replaces it gives the same
+/// joint torque.
+fn joint_equivalent(cfg: &DamperConfig, v: f64, i: f64) -> f64 {
+    if cfg.damper.acts_on_joint() {
+        let lever = crate::sim::mount::Mount::from_config(&cfg.mount)
+            .at(0.0)
+            .lever;
+        equivalent_damping(&cfg.damper, v / lever.abs(), i) / (lever * lever)
+    } else {
+        equivalent_damping(&cfg.damper, v, i)
+    }
 }
 
 fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
@@ -54,23 +70,35 @@ pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scen
         return Err(SimError::invalid("--velocity", v, "0 < value <= 10 m/s"));
     }
     let mut l = s.clone();
-    let currents = [s.control.current1, s.control.current2];
-    l.damper1 = as_viscous(
-        &s.damper1,
-        equivalent_damping(&s.damper1.damper, v, currents[0]),
-    );
-    l.damper2 = as_viscous(
-        &s.damper2,
-        equivalent_damping(&s.damper2.damper, v, currents[1]),
-    );
-    l.quarter_car.damper = as_viscous(
-        &s.quarter_car.damper,
-        equivalent_damping(&s.quarter_car.damper.damper, v, currents[0]),
-    );
+    let currents = [s.control.current1, s.control.current2, s.control.current1];
+    let tables = [&mut l.damper1, &mut l.damper2, &mut l.quarter_car.damper];
+    for (t, ((table, name), i)) in tables
+        .into_iter()
+        .zip(DAMPER_TABLES)
+        .zip(currents)
+        .enumerate()
+    {
+        // the arm's dampers are referred to their joints (a rotary damper acts there directly)
+        let c = if t < 2 {
+            joint_equivalent(table, v, i)
+        } else {
+            equivalent_damping(&table.damper, v, i)
+        };
+        if !c.is_finite() {
+            return Err(SimError::Physics {
+                message: format!(
+                    "{name} (model \"{}\") has no finite equivalent viscous damping at {v} m/s: \
+                     check its parameters (a Bouc-Wen damper needs gamma + beta > 0)",
+                    crate::sim::scenario::model_name(table.model())
+                ),
+            });
+        }
+        *table = as_viscous(table, c);
+    }
     l.terrain.profile = ProfileKind::Flat;
     l.chassis.motion = fixed_hull.then(|| FIXED.to_string());
     if fixed_hull {
-        l.sim.coupling = crate::sim::scenario::Coupling::OneWay;
+        l.sim.coupling = Some(crate::sim::scenario::Coupling::OneWay);
     }
     l.sim.duration = 1.0;
     l.sim.dt = None;
@@ -106,32 +134,14 @@ pub struct Linear {
     pub a: DMatrix<f64>,
 }
 
-/// Linearises a model at its initial (equilibrium) state.
-pub fn linearize(model: &Model) -> Linear {
+/// Linearises a model at its initial (equilibrium) state; a matrix that is not finite (a
+/// degenerate damper model, for example) is an error naming the dampers.
+pub fn linearize(model: &Model) -> SimResult<Linear> {
     let lay = model.layout;
-    let mut names = vec![];
-    let mut pos = vec![];
-    let mut vel = vec![];
-    if model.quarter_car.is_some() {
-        names = vec!["z_s".into(), "z_u".into()];
-        pos = vec![lay.arm, lay.arm + 1];
-        vel = vec![lay.arm + 2, lay.arm + 3];
-    } else {
-        if lay.wheels > 0 {
-            names.push("z".into());
-            names.push("theta".into());
-            pos.extend([lay.hull, lay.hull + 1]);
-            vel.extend([lay.hull_rate, lay.hull_rate + 1]);
-            for i in 0..lay.wheels {
-                names.push(format!("z_w{}", i + 1));
-                pos.push(lay.wheel + i);
-                vel.push(lay.wheel_rate + i);
-            }
-        }
-        names.extend(["q1".to_string(), "q2".to_string()]);
-        pos.extend([lay.arm, lay.arm + 1]);
-        vel.extend([lay.arm + 2, lay.arm + 3]);
-    }
+    let dofs = model.plant.dofs(&lay);
+    let names: Vec<String> = dofs.iter().map(|d| d.0.clone()).collect();
+    let pos: Vec<usize> = dofs.iter().map(|d| d.1).collect();
+    let vel: Vec<usize> = dofs.iter().map(|d| d.2).collect();
     let n = pos.len();
     let x0 = model.initial_state();
     let acc = |y: &[f64; MAX_STATES]| {
@@ -154,8 +164,35 @@ pub fn linearize(model: &Model) -> Linear {
             a[(n + i, col)] = (fp[i] - fm[i]) / (2.0 * h);
         }
     }
-    Linear { names, pos, vel, a }
+    if a.iter().any(|x| !x.is_finite()) {
+        let dampers: Vec<String> = (0..2)
+            .filter(|&k| model.dampers[k].kind.model() != crate::sim::damper::DamperModel::None)
+            .map(|k| {
+                format!(
+                    "{} (model \"{}\")",
+                    crate::sim::plant::damper_table(&model.scenario, k),
+                    crate::sim::scenario::model_name(model.dampers[k].kind.model())
+                )
+            })
+            .collect();
+        return Err(SimError::Physics {
+            message: format!(
+                "the linearised model is not finite (NaN or infinite stiffness or damping): check the \
+                 parameters of {}; a Bouc-Wen damper needs gamma + beta > 0 and n >= 1 to have a \
+                 linear equivalent",
+                if dampers.is_empty() {
+                    "the arm and chassis".to_string()
+                } else {
+                    dampers.join(" and ")
+                }
+            ),
+        });
+    }
+    Ok(Linear { names, pos, vel, a })
 }
+
+/// Most QR iterations of the eigenvalue solver per eigenvalue.
+const MAX_SCHUR_ITERATIONS_PER_ROW: usize = 200;
 
 /// One mode of the linearised system.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -168,10 +205,19 @@ pub struct Mode {
     pub shape: Vec<f64>,
 }
 
-/// The oscillatory modes, sorted by frequency.
-pub fn modes(lin: &Linear) -> Vec<Mode> {
+/// The oscillatory modes, sorted by frequency; an eigenvalue solver that does not converge within
+/// its bound of iterations is an error.
+pub fn modes(lin: &Linear) -> SimResult<Vec<Mode>> {
     let n = lin.pos.len();
-    let eig = lin.a.complex_eigenvalues();
+    let eig = nalgebra::linalg::Schur::try_new(
+        lin.a.clone(),
+        f64::EPSILON,
+        MAX_SCHUR_ITERATIONS_PER_ROW * lin.a.nrows().max(1),
+    )
+    .ok_or_else(|| SimError::Physics {
+        message: "the eigenvalue solver did not converge on the linearised model".into(),
+    })?
+    .complex_eigenvalues();
     let mut out: Vec<Mode> = eig
         .iter()
         .filter(|l| l.im > 1e-6)
@@ -186,7 +232,7 @@ pub fn modes(lin: &Linear) -> Vec<Mode> {
         })
         .collect();
     out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    out
+    Ok(out)
 }
 
 /// The eigenvector of eigenvalue `l` by inverse iteration; its position part, normalised.

@@ -17,10 +17,13 @@
 //! driver that the command line, the apps and the tests share.
 
 pub mod arm;
+pub mod budget;
 pub mod chassis;
 pub mod control;
 pub mod coupled;
 pub mod damper;
+pub mod decay_fit;
+pub mod design;
 pub mod error;
 pub mod frf;
 pub mod identify;
@@ -31,7 +34,9 @@ pub mod model;
 pub mod motion;
 pub mod mount;
 pub mod outputs;
+pub mod plant;
 pub mod quarter_car;
+pub mod random;
 pub mod registry;
 pub mod rhs;
 pub mod road;
@@ -39,9 +44,11 @@ pub mod run;
 pub mod scenario;
 pub mod spline;
 pub mod state;
+pub mod step_limit;
 pub mod stroke;
 pub mod sweep;
 pub mod table_csv;
+pub mod validity;
 
 pub use error::{SimError, SimResult};
 pub use model::Model;

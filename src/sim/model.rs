@@ -2,21 +2,21 @@
 //! scenario (MuJoCo's `mjModel`).
 
 use crate::sim::arm::ArmModel;
+use crate::sim::budget;
 use crate::sim::chassis::ChassisModel;
 use crate::sim::control::Controller;
 use crate::sim::damper::{Damper, DamperKind};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::motion::Motion;
 use crate::sim::mount::Mount;
-use crate::sim::quarter_car::QuarterCarModel;
+use crate::sim::plant::Plant;
+use crate::sim::registry::{self, key};
 use crate::sim::road::Road;
-use crate::sim::scenario::{Coupling, ModelKind, Scenario};
+use crate::sim::scenario::{Coupling, Scenario};
 use crate::sim::state::{Layout, State, MAX_STATES};
 
 /// Default largest time step [s].
 pub const DEFAULT_DT: f64 = 1e-3;
-/// Largest time step with a Bouc-Wen damper [s] (its evolutionary variable is stiff).
-pub const BOUC_WEN_DT: f64 = 1e-4;
 
 /// A resolver for files named inside a scenario (relative paths), supplied by the driver: the
 /// file system on the command line, embedded assets in the browser.
@@ -33,8 +33,8 @@ pub struct Model {
     pub chassis: ChassisModel,
     /// Measured base motion that replaces the chassis model, when the scenario names one.
     pub motion: Option<Motion>,
-    /// The two-mass oscillator, when `model = "quarter-car"` (then chassis and arm are unused).
-    pub quarter_car: Option<QuarterCarModel>,
+    /// What is simulated: the robot (chassis or motion, arm, mounts) or the two-mass oscillator.
+    pub plant: Plant,
     /// The arm.
     pub arm: ArmModel,
     /// Damper mountings at A and at B.
@@ -47,6 +47,8 @@ pub struct Model {
     pub coupling: Coupling,
     /// Largest integration step [s].
     pub dt: f64,
+    /// Whether the step also follows the dampers' local rates (automatic step, `sim.dt` unset).
+    pub adaptive: bool,
     /// Output sample period [s].
     pub output_period: f64,
     /// The controller.
@@ -58,15 +60,8 @@ pub struct Model {
 impl Model {
     /// Builds the model of a validated scenario; `read` resolves the files it names.
     pub fn build(s: &Scenario, read: ReadFile) -> SimResult<Model> {
-        let quarter = s.model == ModelKind::QuarterCar;
-        let dampers = if quarter {
-            [
-                s.quarter_car.damper.damper.clone(),
-                Damper::of(crate::sim::damper::DamperModel::None),
-            ]
-        } else {
-            [s.damper1.damper.clone(), s.damper2.damper.clone()]
-        };
+        let plant = Plant::of(s);
+        let dampers = plant.dampers(s);
         let mounts = [
             Mount::from_config(&s.damper1.mount),
             Mount::from_config(&s.damper2.mount),
@@ -83,27 +78,22 @@ impl Model {
             Some(path) => Some(Motion::parse(&read(path)?, path, s.sim.duration)?),
             None => None,
         };
-        let wheels = if motion.is_none() && !quarter {
-            c.wheel_x.len()
-        } else {
-            0
-        };
-        let lo = c.wheel_x.iter().cloned().fold(f64::MAX, f64::min) - 1.0;
-        let hi =
-            c.wheel_x.iter().cloned().fold(f64::MIN, f64::max) + c.speed * s.sim.duration + 1.0;
-        let road = Road::build(&s.terrain, c.wheel_radius, lo, hi, read)?;
+        let layout = plant.layout(c.wheel_x.len(), motion.is_some());
+        let (wheel, lo, hi) = crate::sim::plant::road_span(s);
+        let road = Road::build(&s.terrain, wheel, lo, hi, read)?;
         let mut model = Model {
             scenario: s.clone(),
-            layout: Layout::new(wheels),
+            layout,
             chassis,
             motion,
-            quarter_car: quarter.then(|| QuarterCarModel::from_config(&s.quarter_car)),
+            plant,
             arm,
             mounts,
             dampers,
             road,
-            coupling: s.sim.coupling,
+            coupling: s.sim.coupling_for(c.motion.is_some()),
             dt: DEFAULT_DT,
+            adaptive: s.sim.dt.is_none(),
             output_period: 1.0 / s.sim.output_rate,
             controller: Controller::from_config(&s.control),
             cg_height: c.cg_height,
@@ -113,84 +103,125 @@ impl Model {
                 model.check_dt(dt)?;
                 dt
             }
-            None => model.auto_dt(),
+            None => {
+                let dt = model.auto_dt();
+                if dt < budget::MIN_DT {
+                    let stiff = model.stiffest_key();
+                    return Err(SimError::invalid(
+                        &stiff,
+                        registry::find(&stiff)
+                            .and_then(|p| p.get(s))
+                            .map_or_else(|| "this value".to_string(), |v| v.to_string()),
+                        format!(
+                            "a model whose automatic step stays at least {:.0e} s: this part needs \
+                             {dt:.1e} s (too stiff); make it softer",
+                            budget::MIN_DT
+                        ),
+                    ));
+                }
+                dt
+            }
         };
+        budget::within(
+            key::SIM_DURATION,
+            s.sim.duration,
+            "integration steps",
+            s.sim.duration / model.dt,
+            budget::MAX_STEPS,
+            &format!("the step is {:.1e} s: shorten the run", model.dt),
+        )?;
         Ok(model)
     }
 
     /// The fastest oscillation [rad/s] and the fastest decay rate [1/s] of the model's linear
     /// parts (wheels; each damper in its stiffest regime), estimated at the nominal pose.
     pub fn fastest_rates(&self) -> (f64, f64) {
-        let (mut omega, mut lambda): (f64, f64) = (0.0, 0.0);
-        if let Some(q) = &self.quarter_car {
-            omega = omega.max(((q.k + q.k_t) / q.m_u).sqrt());
-        } else if self.motion.is_none() {
-            let ch = &self.chassis;
-            omega = omega.max(((ch.k_s + ch.k_t) / ch.wheel_mass).sqrt());
-            lambda = lambda.max((ch.c_s + ch.c_t) / ch.wheel_mass);
-        }
-        let m = self.arm.mass_matrix(0.0);
-        // effective inertia of each joint with the other joint free
-        let inertia = [m[0] - m[1] * m[1] / m[2], m[2] - m[1] * m[1] / m[0]];
+        (0..2).fold(self.plant.fastest_rates(self), |(w, l), k| {
+            let (dw, dl) = self.damper_rates(k);
+            (w.max(dw), l.max(dl))
+        })
+    }
+
+    /// The fastest oscillation [rad/s] and decay [1/s] that damper `k` adds.
+    fn damper_rates(&self, k: usize) -> (f64, f64) {
+        let i_max = self.controller.max_current(k);
+        let (lever2, inertia_k) = self.plant.damper_inertia(self, k);
+        let d = &self.dampers[k];
+        // viscosity may fall by up to this factor as the damper warms
+        let hot = 1.0
+            / d.thermal
+                .viscosity_factor(d.thermal.ambient + 60.0)
+                .max(1e-3);
+        let (rate, w) = match &d.kind {
+            DamperKind::None => (0.0, 0.0),
+            DamperKind::BoucWen(bw) => (bw.constant_rate(bw.driver_gain * i_max), 0.0),
+            DamperKind::Viscous(c) => (c.damping * hot * lever2 / inertia_k, 0.0),
+            DamperKind::Bingham(b) => {
+                let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+                let tau = b.fluid.yield_stress(b.field(i_max));
+                let plastic = b.yield_force(0.0, eta, tau) + b.seal_friction;
+                (
+                    (plastic / b.smooth_velocity + b.viscous_coefficient(eta)) * lever2 / inertia_k,
+                    0.0,
+                )
+            }
+            DamperKind::RotaryShear(r) => {
+                let eta =
+                    r.shear_fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+                let plastic = r.yield_torque(i_max) + r.friction_torque;
+                (
+                    (plastic / r.smooth_rate + r.viscous_coefficient(eta)) * lever2 / inertia_k,
+                    0.0,
+                )
+            }
+            DamperKind::Maxwell(mx) => {
+                let eta = mx.inner.fluid.viscosity_40
+                    * d.thermal.viscosity_factor(d.thermal.ambient)
+                    / hot;
+                let rate = mx.series_stiffness / mx.inner.viscous_coefficient(eta);
+                (
+                    rate,
+                    ((mx.series_stiffness + mx.parallel_stiffness) * lever2 / inertia_k).sqrt(),
+                )
+            }
+        };
+        (w, rate)
+    }
+
+    /// The key of the stiffest part of the model: the one that sets the automatic step.
+    pub fn stiffest_key(&self) -> String {
+        let need = |(w, l): (f64, f64)| (w / 0.4).max(l / 1.5);
+        let mut best = (
+            need(self.plant.fastest_rates(self)),
+            self.plant.stiffness_key().to_string(),
+        );
         for k in 0..2 {
-            let i_max = self.controller.max_current(k);
-            let (lever2, inertia_k) = match &self.quarter_car {
-                // a straight damper between the two masses: lever 1, the reduced mass
-                Some(q) => (1.0, q.m_s * q.m_u / (q.m_s + q.m_u)),
-                None => (self.mounts[k].at(0.0).lever.powi(2), inertia[k]),
-            };
-            let d = &self.dampers[k];
-            // viscosity may fall by up to this factor as the damper warms
-            let hot = 1.0
-                / d.thermal
-                    .viscosity_factor(d.thermal.ambient + 60.0)
-                    .max(1e-3);
-            let (rate, w) = match &d.kind {
-                DamperKind::None | DamperKind::BoucWen(_) => (0.0, 0.0),
-                DamperKind::Viscous(c) => (c.damping * hot * lever2 / inertia_k, 0.0),
-                DamperKind::Bingham(b) => {
-                    let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
-                    let tau = b.fluid.yield_stress(b.field(i_max));
-                    let plastic = b.yield_force(0.0, eta, tau) + b.seal_friction;
-                    (
-                        (plastic / b.smooth_velocity + b.viscous_coefficient(eta)) * lever2
-                            / inertia[k],
-                        0.0,
-                    )
-                }
-                DamperKind::Maxwell(mx) => {
-                    let eta = mx.inner.fluid.viscosity_40
-                        * d.thermal.viscosity_factor(d.thermal.ambient)
-                        / hot;
-                    let rate = mx.series_stiffness / mx.inner.viscous_coefficient(eta);
-                    (
-                        rate,
-                        ((mx.series_stiffness + mx.parallel_stiffness) * lever2 / inertia_k).sqrt(),
-                    )
-                }
-            };
-            lambda = lambda.max(rate);
-            omega = omega.max(w);
+            let n = need(self.damper_rates(k));
+            if n > best.0 {
+                let key = match &self.dampers[k].kind {
+                    DamperKind::Bingham(_) => "smooth_velocity",
+                    DamperKind::RotaryShear(_) => "shear_smooth_rate",
+                    DamperKind::Maxwell(_) => "series_stiffness",
+                    DamperKind::Viscous(_) => "damping",
+                    _ => "model",
+                };
+                let table = crate::sim::plant::damper_table(&self.scenario, k);
+                best = (n, format!("{table}.{key}"));
+            }
         }
-        (omega, lambda)
+        best.1
     }
 
     /// The automatic step: [`DEFAULT_DT`], reduced so that RK4 stays well inside its stability
     /// region (`lambda dt <= 1.5` for the fastest decay, `omega dt <= 0.4` for the fastest
-    /// oscillation), and [`BOUC_WEN_DT`] with a Bouc-Wen damper; rounded down to 1, 2 or 5 times a
-    /// power of ten so that steps stay aligned with output and controller samples.
+    /// oscillation); rounded down to 1, 2 or 5 times a power of ten so that steps stay aligned with
+    /// output and controller samples. A Bouc-Wen damper's motion-dependent rate shortens single
+    /// steps further during the run (see [`crate::sim::step_limit`]).
     pub fn auto_dt(&self) -> f64 {
         let (omega, lambda) = self.fastest_rates();
-        let mut dt = DEFAULT_DT
+        let dt = DEFAULT_DT
             .min(0.4 / omega.max(1e-12))
             .min(1.5 / lambda.max(1e-12));
-        if self
-            .dampers
-            .iter()
-            .any(|d| matches!(d.kind, DamperKind::BoucWen(_)))
-        {
-            dt = dt.min(BOUC_WEN_DT);
-        }
         let unit = 10f64.powf(dt.log10().floor());
         let mantissa = [5.0, 2.0, 1.0]
             .into_iter()
@@ -205,7 +236,7 @@ impl Model {
         let limit = (2.5 / omega.max(1e-12)).min(2.5 / lambda.max(1e-12));
         if dt > limit {
             return Err(SimError::invalid(
-                "sim.dt",
+                key::SIM_DT,
                 dt,
                 format!(
                     "at most {limit:.3e} s for this model (fastest oscillation {omega:.0} rad/s, fastest decay \
@@ -234,12 +265,9 @@ impl Model {
         }
     }
 
-    /// Static contact load of each station [N] (the tyre's for the quarter car).
+    /// Static contact load of each station [N] (the tyre's for the two-mass oscillator).
     pub fn static_loads(&self) -> Vec<f64> {
-        match &self.quarter_car {
-            Some(q) => vec![q.static_load],
-            None => self.chassis.contact_static.clone(),
-        }
+        self.plant.static_loads(self)
     }
 
     /// Static world height of hinge A [m].

@@ -8,11 +8,13 @@ pub mod bingham;
 pub mod bouc_wen;
 pub mod fluid;
 pub mod maxwell;
+pub mod rotary_shear;
 pub mod thermal;
 
 use bingham::Bingham;
 use bouc_wen::BoucWen;
 use maxwell::Maxwell;
+use rotary_shear::RotaryShear;
 use serde::{Deserialize, Serialize};
 use thermal::Thermal;
 
@@ -52,6 +54,9 @@ pub enum DamperKind {
     BoucWen(BoucWen),
     /// The paper's Maxwell-type model around a Bingham inner damper.
     Maxwell(Maxwell),
+    /// Rotary MR damper in shear mode on the joint: its "force" is the joint torque [N m], its
+    /// rate the joint rate [rad/s] (see [`Damper::acts_on_joint`]).
+    RotaryShear(RotaryShear),
 }
 
 /// The name of a damper model in scenario files (`[damperN] model`), without its parameters.
@@ -69,16 +74,19 @@ pub enum DamperModel {
     Viscous,
     /// No damper.
     None,
+    /// Rotary MR damper in shear mode on the joint itself (torque, no mounting lever).
+    RotaryShear,
 }
 
 impl DamperModel {
     /// Every model, in the order the docs and the app list them.
-    pub const ALL: [DamperModel; 5] = [
+    pub const ALL: [DamperModel; 6] = [
         DamperModel::Bingham,
         DamperModel::BoucWen,
         DamperModel::Maxwell,
         DamperModel::Viscous,
         DamperModel::None,
+        DamperModel::RotaryShear,
     ];
 }
 
@@ -91,6 +99,7 @@ impl DamperKind {
             DamperKind::Bingham(_) => DamperModel::Bingham,
             DamperKind::BoucWen(_) => DamperModel::BoucWen,
             DamperKind::Maxwell(_) => DamperModel::Maxwell,
+            DamperKind::RotaryShear(_) => DamperModel::RotaryShear,
         }
     }
 
@@ -102,6 +111,7 @@ impl DamperKind {
             DamperModel::Bingham => DamperKind::Bingham(Bingham::default()),
             DamperModel::BoucWen => DamperKind::BoucWen(BoucWen::default()),
             DamperModel::Maxwell => DamperKind::Maxwell(Maxwell::default()),
+            DamperModel::RotaryShear => DamperKind::RotaryShear(RotaryShear::default()),
         }
     }
 
@@ -150,6 +160,12 @@ pub struct DamperOutput {
     pub force: f64,
     /// Effective coil current [A] (after the field lag); 0 for passive dampers.
     pub current: f64,
+    /// Power dissipated as heat [W]: the absorbed power `R v` less what the model's springs and
+    /// accumulator store (Bouc-Wen, Maxwell); equal to `R v` for the other models.
+    pub dissipated: f64,
+    /// Local decay rate of the damper's internal states [1/s] that the automatic step follows
+    /// (Bouc-Wen); 0 for the others, whose rates the model bounds once at build.
+    pub stiffness_rate: f64,
 }
 
 impl Damper {
@@ -167,6 +183,7 @@ impl Damper {
             DamperKind::Bingham(b) => b.coil_resistance,
             DamperKind::Maxwell(m) => m.inner.coil_resistance,
             DamperKind::BoucWen(bw) => bw.coil_resistance,
+            DamperKind::RotaryShear(r) => r.coil_resistance,
             DamperKind::None | DamperKind::Viscous(_) => 0.0,
         }
     }
@@ -175,8 +192,17 @@ impl Damper {
     pub fn is_controllable(&self) -> bool {
         matches!(
             self.kind,
-            DamperKind::Bingham(_) | DamperKind::BoucWen(_) | DamperKind::Maxwell(_)
+            DamperKind::Bingham(_)
+                | DamperKind::BoucWen(_)
+                | DamperKind::Maxwell(_)
+                | DamperKind::RotaryShear(_)
         )
+    }
+
+    /// Whether the damper acts on its joint directly (torque against joint rate) instead of
+    /// through the linear mounting.
+    pub fn acts_on_joint(&self) -> bool {
+        matches!(self.kind, DamperKind::RotaryShear(_))
     }
 
     /// Initial slots: ambient temperature, no energy, field settled at the commanded current `i` [A].
@@ -184,7 +210,9 @@ impl Damper {
         let mut s = [0.0; DAMPER_SLOTS];
         s[SLOT_TEMPERATURE] = self.thermal.ambient;
         match &self.kind {
-            DamperKind::Bingham(_) | DamperKind::Maxwell(_) => s[2] = i,
+            DamperKind::Bingham(_) | DamperKind::Maxwell(_) | DamperKind::RotaryShear(_) => {
+                s[2] = i
+            }
             DamperKind::BoucWen(bw) => s[2] = bw.driver_gain * i,
             DamperKind::None | DamperKind::Viscous(_) => {}
         }
@@ -206,6 +234,7 @@ impl Damper {
     pub fn eval(&self, x: f64, v: f64, i_cmd: f64, s: &[f64], ds: &mut [f64]) -> DamperOutput {
         let temp = s[SLOT_TEMPERATURE];
         let mut out = DamperOutput::default();
+        let mut stored_rate = 0.0;
         ds[2..DAMPER_SLOTS].fill(0.0);
         match &self.kind {
             DamperKind::None => {}
@@ -219,12 +248,21 @@ impl Damper {
                 out.force = b.force(v, i, eta);
                 out.current = i;
             }
+            DamperKind::RotaryShear(r) => {
+                let (i, di) = lagged_current(r.shear_response_time, s[2], i_cmd);
+                ds[2] = di;
+                let eta = r.shear_fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
+                out.force = r.torque(v, i, eta);
+                out.current = i;
+            }
             DamperKind::Maxwell(m) => {
                 let (i, di) = lagged_current(m.inner.response_time, s[2], i_cmd);
                 ds[2] = di;
                 let eta = m.inner.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
                 let (f, dfs) = m.rates(x, v, s[3], i, eta);
                 ds[3] = dfs;
+                // the series spring stores F_s^2 / (2 c_s), the parallel spring and preload their share
+                stored_rate = (f - s[3]) * v + s[3] * dfs / m.series_stiffness;
                 out.force = f;
                 out.current = i;
             }
@@ -233,6 +271,8 @@ impl Damper {
                 ds[2] = r.du;
                 ds[3] = r.dz;
                 ds[4] = r.dy;
+                stored_rate = r.force * v - r.dissipated;
+                out.stiffness_rate = r.stiffness_rate;
                 out.force = r.force;
                 out.current = if bw.driver_gain > 0.0 {
                     s[2].max(0.0) / bw.driver_gain
@@ -242,8 +282,9 @@ impl Damper {
             }
         }
         let power = out.force * v;
+        out.dissipated = power - stored_rate;
         ds[SLOT_ENERGY] = power;
-        ds[SLOT_TEMPERATURE] = self.thermal.rate(power, temp);
+        ds[SLOT_TEMPERATURE] = self.thermal.rate(out.dissipated, temp);
         out
     }
 
@@ -270,7 +311,7 @@ fn lagged_current(tau: f64, i_eff: f64, i_cmd: f64) -> (f64, f64) {
 impl Damper {
     /// Steady force [N] at rod speed `v` [m/s] and coil current `i` [A] at temperature `temp`
     /// [degC]: the characteristic a controller inverts (Bouc-Wen: its post-yield asymptote
-    /// `c0(u) v + alpha(u) z_max sign(v)`, `z_max = (A / (gamma + beta))^(1/n)`).
+    /// `c1 / (c0 + c1) (c0(u) v + alpha(u) z_max sign(v))`, see [`BoucWen::asymptote`]).
     pub fn steady_force(&self, v: f64, i: f64, temp: f64) -> f64 {
         let f = self.thermal.viscosity_factor(temp);
         match &self.kind {
@@ -278,13 +319,8 @@ impl Damper {
             DamperKind::Viscous(c) => c.damping * f * v,
             DamperKind::Bingham(b) => b.force(v, i, b.fluid.viscosity_40 * f),
             DamperKind::Maxwell(m) => m.inner.force_exact(v, i, m.inner.fluid.viscosity_40 * f),
-            DamperKind::BoucWen(bw) => {
-                let u = bw.driver_gain * i;
-                let z_max = (bw.a / (bw.gamma + bw.beta)).powf(1.0 / bw.n);
-                bw.force_scale
-                    * ((bw.c0a + bw.c0b * u) * v
-                        + (bw.alpha_a + bw.alpha_b * u) * z_max * v.signum())
-            }
+            DamperKind::RotaryShear(r) => r.torque(v, i, r.shear_fluid.viscosity_40 * f),
+            DamperKind::BoucWen(bw) => bw.asymptote(v, bw.driver_gain * i),
         }
     }
 

@@ -9,6 +9,7 @@ use crate::sim::damper::bingham::Bingham;
 use crate::sim::damper::bouc_wen::BoucWen;
 use crate::sim::damper::fluid::Fluid;
 use crate::sim::damper::maxwell::Maxwell;
+use crate::sim::damper::rotary_shear::RotaryShear;
 use crate::sim::damper::thermal::Thermal;
 use crate::sim::damper::{DamperKind, DamperModel, Viscous};
 use crate::sim::scenario::{DamperConfig, MountConfig};
@@ -19,7 +20,9 @@ const MR: &[DamperModel] = &[
     DamperModel::Bingham,
     DamperModel::Maxwell,
     DamperModel::BoucWen,
+    DamperModel::RotaryShear,
 ];
+const RS: &[DamperModel] = &[DamperModel::RotaryShear];
 const BW: &[DamperModel] = &[DamperModel::BoucWen];
 const MX: &[DamperModel] = &[DamperModel::Maxwell];
 const VI: &[DamperModel] = &[DamperModel::Viscous];
@@ -78,6 +81,22 @@ fn vi_mut(d: &mut DamperConfig) -> Option<&mut Viscous> {
         DamperKind::Viscous(v) => Some(v),
         _ => None,
     }
+}
+
+fn rs(d: &DamperConfig) -> Option<&RotaryShear> {
+    match &d.damper.kind {
+        DamperKind::RotaryShear(r) => Some(r),
+        _ => None,
+    }
+}
+fn rs_mut(d: &mut DamperConfig) -> Option<&mut RotaryShear> {
+    match &mut d.damper.kind {
+        DamperKind::RotaryShear(r) => Some(r),
+        _ => None,
+    }
+}
+fn geometries() -> Vec<String> {
+    vec!["drum".into(), "disc".into()]
 }
 
 fn fluids() -> Vec<String> {
@@ -183,11 +202,16 @@ pub(super) static ENTRIES: &[DamperEntry] = &[
         models: MR,
         get: Some(|d: &DamperConfig| match &d.damper.kind {
             DamperKind::BoucWen(b) => Some(b.coil_resistance),
+            DamperKind::RotaryShear(r) => Some(r.coil_resistance),
             k => k.bingham().map(|b| b.coil_resistance),
         }),
         set: Some(|d: &mut DamperConfig, v: f64| match &mut d.damper.kind {
             DamperKind::BoucWen(b) => {
                 b.coil_resistance = v;
+                true
+            }
+            DamperKind::RotaryShear(r) => {
+                r.coil_resistance = v;
                 true
             }
             k => k.bingham_mut().map(|b| b.coil_resistance = v).is_some(),
@@ -221,6 +245,43 @@ pub(super) static ENTRIES: &[DamperEntry] = &[
         "Scale of all Bouc-Wen forces, for dampers of other sizes.", bw / bw_mut.force_scale),
     num!(BW, "driver_gain", "V/A", 1.125, (C(0.0), C(1e3)),
         "Current driver: volts per ampere of commanded current (2 A gives 2.25 V).", bw / bw_mut.driver_gain),
+    // rotary-shear (docs/design.md)
+    DamperEntry {
+        info: choice("shear_geometry", Kind::Choice(geometries), "drum",
+            "Rotary shear-mode damper: \"drum\" (a cylinder in a bore) or \"disc\" (a flat disc)."),
+        models: RS,
+        get: None,
+        set: None,
+    },
+    num!(RS, "shear_radius", "m", 0.035, (O(0.0), C(1.0)),
+        "Drum radius, or the disc's outer sheared radius.", rs / rs_mut.shear_radius),
+    num!(RS, "shear_inner_radius", "m", 0.015, (C(0.0), O(1.0)),
+        "Inner sheared radius of a disc (below shear_radius); unused for a drum.",
+        rs / rs_mut.shear_inner_radius),
+    num!(RS, "shear_length", "m", 0.020, (O(0.0), C(1.0)),
+        "Active (field-carrying) axial length of a drum; unused for a disc.", rs / rs_mut.shear_length),
+    num!(RS, "shear_gap", "m", 0.001, (O(0.0), C(0.01)),
+        "Fluid gap h between rotor and housing.", rs / rs_mut.shear_gap),
+    num!(RS, "shear_faces", "", 1.0, (C(1.0), C(100.0)),
+        "Number of sheared faces (a disc sheared on both sides has 2).", rs / rs_mut.shear_faces),
+    num!(RS, "shear_turns", "", 150.0, (C(1.0), C(1e5)),
+        "Coil turns N; the gap field is H = N I / (2 h).", rs / rs_mut.shear_turns),
+    num!(RS, "shear_field_max", "A/m", 3.0e5, (O(0.0), C(1e7)),
+        "Upper limit of the gap field.", rs / rs_mut.shear_field_max),
+    DamperEntry {
+        info: choice("shear_fluid", Kind::Choice(fluids), "MRF-132DG",
+            "MR fluid of the rotary damper by name."),
+        models: RS,
+        get: None,
+        set: None,
+    },
+    num!(RS, "shear_response_time", "s", 0.010, (C(0.0), C(0.040)),
+        "Field response time constant (coil L/R and fluid); the paper bounds the response by 40 ms.",
+        rs / rs_mut.shear_response_time),
+    num!(RS, "friction_torque", "N m", 0.1, (C(0.0), C(1e4)),
+        "Seal and bearing friction torque.", rs / rs_mut.friction_torque),
+    num!(RS, "smooth_rate", "rad/s", 0.005, (O(0.0), C(1.0)),
+        "Rate omega_s that regularises sign(omega) as tanh(omega / omega_s).", rs / rs_mut.smooth_rate),
     // viscous
     num!(VI, "damping", "N s/m", 300.0, (C(0.0), C(1e7)),
         "Damping coefficient at the reference temperature.", vi / vi_mut.damping),
