@@ -30,19 +30,19 @@ pub struct Param {
     pub ui_max_from: Option<&'static str>,
 }
 
-macro_rules! keys {
-    ($($name:ident = $key:literal),* $(,)?) => { $(#[doc = concat!("`", $key, "`")] pub const $name: &str = $key;)* };
-}
-keys! {
-    HEIGHT = "terrain.height", LENGTH = "terrain.length", SPEED = "chassis.speed",
-    DURATION = "sim.duration", OUTPUT_RATE = "sim.output_rate", NAME = "name",
-    C1 = "arm.c1", C2 = "arm.c2", B1 = "arm.b1", B2 = "arm.b2", M_B = "arm.m_b", M_C = "arm.m_c",
-    PAYLOAD = "arm.payload", CURRENT1 = "control.current1", CURRENT2 = "control.current2",
-    I_MAX = "control.i_max", SKYHOOK = "control.skyhook_gain", GROUNDHOOK = "control.groundhook_gain",
-    ALPHA = "control.hybrid_alpha", KP = "control.feedback_kp", KD = "control.feedback_kd",
-    PULSE_CURRENT = "control.pulse_current", PULSE_PERIOD = "control.pulse_period",
-    PULSE_WIDTH = "control.pulse_width", QC_DAMPING = "quarter_car.damper.damping",
-}
+// the keys are the registry's constants: each key's name is spelled once, in the registry
+pub use crate::sim::registry::key::{
+    ARM_B1 as B1, ARM_B2 as B2, ARM_C1 as C1, ARM_C2 as C2, ARM_M_B as M_B, ARM_M_C as M_C,
+    ARM_PAYLOAD as PAYLOAD, CHASSIS_SPEED as SPEED, CONTROL_CURRENT1 as CURRENT1,
+    CONTROL_CURRENT2 as CURRENT2, CONTROL_FEEDBACK_KD as KD, CONTROL_FEEDBACK_KP as KP,
+    CONTROL_GROUNDHOOK_GAIN as GROUNDHOOK, CONTROL_HYBRID_ALPHA as ALPHA, CONTROL_I_MAX as I_MAX,
+    CONTROL_PULSE_CURRENT as PULSE_CURRENT, CONTROL_PULSE_PERIOD as PULSE_PERIOD,
+    CONTROL_PULSE_WIDTH as PULSE_WIDTH, CONTROL_SKYHOOK_GAIN as SKYHOOK,
+    QUARTER_CAR_DAMPER_DAMPING as QC_DAMPING, SIM_DURATION as DURATION,
+    SIM_OUTPUT_RATE as OUTPUT_RATE, TERRAIN_HEIGHT as HEIGHT, TERRAIN_LENGTH as LENGTH,
+};
+/// `name`
+pub const NAME: &str = "name";
 
 const fn p(key: &'static str, short: &'static str, name: &'static str) -> Param {
     Param {

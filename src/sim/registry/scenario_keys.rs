@@ -10,6 +10,30 @@ use Bound::{Closed as C, None as U, Open as O};
 /// The keys that code outside the registry names (in cross-field rules and messages); each is
 /// spelled here once.
 pub mod key {
+    /// `quarter_car.damper.damping` (a damper-table key, generated from its table and name)
+    pub const QUARTER_CAR_DAMPER_DAMPING: &str = "quarter_car.damper.damping";
+    /// `control.feedback_kd`
+    pub const CONTROL_FEEDBACK_KD: &str = "control.feedback_kd";
+    /// `control.feedback_kp`
+    pub const CONTROL_FEEDBACK_KP: &str = "control.feedback_kp";
+    /// `control.hybrid_alpha`
+    pub const CONTROL_HYBRID_ALPHA: &str = "control.hybrid_alpha";
+    /// `control.groundhook_gain`
+    pub const CONTROL_GROUNDHOOK_GAIN: &str = "control.groundhook_gain";
+    /// `control.skyhook_gain`
+    pub const CONTROL_SKYHOOK_GAIN: &str = "control.skyhook_gain";
+    /// `arm.payload`
+    pub const ARM_PAYLOAD: &str = "arm.payload";
+    /// `arm.m_c`
+    pub const ARM_M_C: &str = "arm.m_c";
+    /// `arm.m_b`
+    pub const ARM_M_B: &str = "arm.m_b";
+    /// `arm.b2`
+    pub const ARM_B2: &str = "arm.b2";
+    /// `arm.b1`
+    pub const ARM_B1: &str = "arm.b1";
+    /// `arm.c2`
+    pub const ARM_C2: &str = "arm.c2";
     /// `quarter_car.unsprung_mass`
     pub const QUARTER_CAR_UNSPRUNG_MASS: &str = "quarter_car.unsprung_mass";
     /// `chassis.wheel_mass`
@@ -253,19 +277,19 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Nominal angle of AB relative to the hull, counter-clockwise from +x.", |s| s.arm.alpha1_deg),
     num!("arm.alpha2_deg", "deg", -70.0, (C(-180.0), C(180.0)), None,
         "Nominal angle of BC relative to AB.", |s| s.arm.alpha2_deg),
-    num!("arm.m_b", "kg", 8.0, (O(0.0), C(1e4)), ui(0.5, 40.0, 0.1),
+    num!(key::ARM_M_B, "kg", 8.0, (O(0.0), C(1e4)), ui(0.5, 40.0, 0.1),
         "Mass concentrated at hinge B (paper: m_B).", |s| s.arm.m_b),
-    num!("arm.m_c", "kg", 5.0, (O(0.0), C(1e4)), ui(0.5, 40.0, 0.1),
+    num!(key::ARM_M_C, "kg", 5.0, (O(0.0), C(1e4)), ui(0.5, 40.0, 0.1),
         "Mass of the gripper at C without payload (paper: m_C).", |s| s.arm.m_c),
-    num!("arm.payload", "kg", 0.0, (C(0.0), C(1e4)), ui(0.0, 20.0, 0.1),
+    num!(key::ARM_PAYLOAD, "kg", 0.0, (C(0.0), C(1e4)), ui(0.0, 20.0, 0.1),
         "Payload held at C.", |s| s.arm.payload),
     num!(key::ARM_C1, "N m/rad", 4000.0, (O(0.0), C(1e8)), ui(500.0, 50_000.0, 100.0),
         "Torsional stiffness of the rotary assembly at A (paper: c1).", |s| s.arm.c1),
-    num!("arm.c2", "N m/rad", 1800.0, (O(0.0), C(1e8)), ui(200.0, 20_000.0, 50.0),
+    num!(key::ARM_C2, "N m/rad", 1800.0, (O(0.0), C(1e8)), ui(200.0, 20_000.0, 50.0),
         "Torsional stiffness of the rotary assembly at B (paper: c2).", |s| s.arm.c2),
-    num!("arm.b1", "N m s/rad", 6.0, (C(0.0), C(1e6)), ui(0.0, 100.0, 0.5),
+    num!(key::ARM_B1, "N m s/rad", 6.0, (C(0.0), C(1e6)), ui(0.0, 100.0, 0.5),
         "Viscous resistance of the assembly at A (paper: b1).", |s| s.arm.b1),
-    num!("arm.b2", "N m s/rad", 3.0, (C(0.0), C(1e6)), ui(0.0, 100.0, 0.5),
+    num!(key::ARM_B2, "N m s/rad", 3.0, (C(0.0), C(1e6)), ui(0.0, 100.0, 0.5),
         "Viscous resistance of the assembly at B (paper: b2).", |s| s.arm.b2),
     // [control]
     other!("control.law", "", Kind::Choice(laws), DefaultValue::Text("constant"),
@@ -280,15 +304,15 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "Controller sample rate (zero-order hold between samples).", |s| s.control.sample_rate),
     other!("control.switching", "", Kind::Choice(switchings), DefaultValue::Text("on-off"),
         "On-off or continuous skyhook, groundhook and hybrid."),
-    num!("control.skyhook_gain", GAIN_UNIT, 40.0, (C(0.0), C(1e7)), ui(0.0, 5000.0, 10.0),
+    num!(key::CONTROL_SKYHOOK_GAIN, GAIN_UNIT, 40.0, (C(0.0), C(1e7)), ui(0.0, 5000.0, 10.0),
         "Skyhook damping of the body above each damper.", |s| s.control.skyhook_gain),
-    num!("control.groundhook_gain", GAIN_UNIT, 40.0, (C(0.0), C(1e7)), ui(0.0, 5000.0, 10.0),
+    num!(key::CONTROL_GROUNDHOOK_GAIN, GAIN_UNIT, 40.0, (C(0.0), C(1e7)), ui(0.0, 5000.0, 10.0),
         "Groundhook damping of the body below each damper.", |s| s.control.groundhook_gain),
-    num!("control.hybrid_alpha", "", 0.5, (C(0.0), C(1.0)), ui(0.0, 1.0, 0.01),
+    num!(key::CONTROL_HYBRID_ALPHA, "", 0.5, (C(0.0), C(1.0)), ui(0.0, 1.0, 0.01),
         "Skyhook share of the hybrid law.", |s| s.control.hybrid_alpha),
-    num!("control.feedback_kp", "N/m", 2000.0, (C(0.0), C(1e8)), ui(0.0, 20_000.0, 100.0),
+    num!(key::CONTROL_FEEDBACK_KP, "N/m", 2000.0, (C(0.0), C(1e8)), ui(0.0, 20_000.0, 100.0),
         "Stiffness of the clipped feedback on dC.", |s| s.control.feedback_kp),
-    num!("control.feedback_kd", "N s/m", 400.0, (C(0.0), C(1e7)), ui(0.0, 5000.0, 10.0),
+    num!(key::CONTROL_FEEDBACK_KD, "N s/m", 400.0, (C(0.0), C(1e7)), ui(0.0, 5000.0, 10.0),
         "Damping of the clipped feedback on dC'.", |s| s.control.feedback_kd),
     num!(key::CONTROL_PULSE_CURRENT, "A", 2.0, (C(0.0), C(100.0)), ui(0.0, 2.0, 0.01),
         "Current during a pulse of law \"pulse\"; at most control.i_max.", |s| s.control.pulse_current),
