@@ -175,7 +175,7 @@ for (const [mode, flags] of Object.entries(modes)) {
 
     // the damper current through the UI: the slider at 0 A, then at 2 A, over the same bump
     const rms = {};
-    for (const [name, fraction] of [["0 A", 0.0], ["2 A", 1.0]]) {
+    for (const [name, fraction, amps] of [["0 A", 0.0, 0.0], ["2 A", 1.0, 2.0]]) {
       const errs = [];
       const { page: p, s: s0 } = await openPage(ctx, "", errs);
       await dragCurrent(p, s0, fraction);
@@ -183,6 +183,8 @@ for (const [mode, flags] of Object.entries(modes)) {
       const after = await waitFor(p, (x) => x.t > 5.0, 90000, "the drive over the bump");
       rms[name] = after.rms_dC;
       console.log(`  slider to ${name}: current ${set.params["control.current1"].toFixed(2)} A, rms |dC| ${(after.rms_dC * 1e3).toFixed(2)} mm`);
+      check(Math.abs(set.params["control.current1"] - amps) < 0.02 && Math.abs(after.running_current[0] - amps) < 0.02,
+        `the slider dragged to ${name} sets and runs damper 1 at ${set.params["control.current1"]} A`);
       await p.close();
     }
     check(rms["2 A"] < 0.85 * rms["0 A"], "moving the current slider changes the response");
