@@ -9,16 +9,8 @@ use mrarm::sim::scenario::Coupling;
 /// track stiffness and damping) scaled by `k`: the same hull motion over the step, with the arm a
 /// `1/k` smaller part of it.
 fn scaled(k: f64, coupling: &str) -> mrarm::sim::metrics::Summary {
-    let o: Vec<String> = vec![
-        format!("chassis.mass={}", 180.0 * k),
-        format!("chassis.pitch_inertia={}", 25.0 * k),
-        format!("chassis.wheel_mass={}", 4.0 * k),
-        format!("chassis.suspension_stiffness={}", 2.5e4 * k),
-        format!("chassis.suspension_damping={}", 600.0 * k),
-        format!("chassis.track_stiffness={}", 2.5e5 * k),
-        format!("chassis.track_damping={}", 200.0 * k),
-        format!("sim.coupling={coupling}"),
-    ];
+    let mut o = mrarm::sim::validity::scaled_chassis(k);
+    o.push(format!("sim.coupling={coupling}"));
     let refs: Vec<&str> = o.iter().map(|s| s.as_str()).collect();
     run(common::preset_model("default", &refs), false, &mut |_| {})
         .unwrap()

@@ -101,16 +101,7 @@ fn coupling() -> SimResult<String> {
     );
     let _ = writeln!(out, "| --- | --- | --- | --- | --- |");
     for k in [1.0, 2.0, 4.0, 10.0, 30.0, 100.0] {
-        let o: Vec<String> = [
-            format!("chassis.mass={}", 180.0 * k),
-            format!("chassis.pitch_inertia={}", 25.0 * k),
-            format!("chassis.wheel_mass={}", 4.0 * k),
-            format!("chassis.suspension_stiffness={}", 2.5e4 * k),
-            format!("chassis.suspension_damping={}", 600.0 * k),
-            format!("chassis.track_stiffness={}", 2.5e5 * k),
-            format!("chassis.track_damping={}", 200.0 * k),
-        ]
-        .to_vec();
+        let o = crate::sim::validity::scaled_chassis(k);
         let mut two = o.clone();
         two.push("sim.coupling=two-way".into());
         let mut one = o;

@@ -27,3 +27,22 @@ pub fn validity(model: &Model) -> Summary {
     }
     s
 }
+
+/// Overrides that scale the default chassis by `k` (hull mass and inertia, wheel masses,
+/// suspension and track stiffness and damping): the same hull motion over a step, with the arm a
+/// `1/k` smaller part of it. The one-way study (`mrarm report coupling`) and its test use them.
+pub fn scaled_chassis(k: f64) -> Vec<String> {
+    let c = crate::sim::scenario::Chassis::default();
+    [
+        ("mass", c.mass),
+        ("pitch_inertia", c.pitch_inertia),
+        ("wheel_mass", c.wheel_mass),
+        ("suspension_stiffness", c.suspension_stiffness),
+        ("suspension_damping", c.suspension_damping),
+        ("track_stiffness", c.track_stiffness),
+        ("track_damping", c.track_damping),
+    ]
+    .iter()
+    .map(|(name, v)| format!("chassis.{name}={}", v * k))
+    .collect()
+}
