@@ -246,8 +246,9 @@ impl DamperLab {
                 .on_hover_text("Comma-separated, 0 to 100 A each; one loop per current");
             ui.separator();
             let on_joint = damper_of(&live.scenario, self.damper).acts_on_joint();
-            let (su, sc) = if on_joint { ("mrad", 1e3) } else { ("mm", 1e3) };
-            let mut a = self.amplitude * sc;
+            // milliradians or millimetres: a thousandth either way
+            let su = if on_joint { "mrad" } else { "mm" };
+            let mut a = self.amplitude * 1e3;
             ui.add(
                 egui::DragValue::new(&mut a)
                     .range(0.1..=200.0)
@@ -255,7 +256,7 @@ impl DamperLab {
                     .prefix("stroke ±")
                     .suffix(format!(" {su}")),
             );
-            self.amplitude = a / sc;
+            self.amplitude = a / 1e3;
             ui.add(
                 egui::DragValue::new(&mut self.frequency)
                     .range(0.1..=20.0)
@@ -293,8 +294,11 @@ impl DamperLab {
             loop_plot(&mut cols[0], r, h, true);
             loop_plot(&mut cols[1], r, h, false);
         });
-        self.marked = fluid_field(d, running).map(|(f, h)| [running, h, f.yield_stress(h)]);
-        fluid_plot(ui, d, running, self.damper);
+        let fluid = fluid_field(d, running);
+        self.marked = fluid
+            .as_ref()
+            .map(|(f, h)| [running, *h, f.yield_stress(*h)]);
+        fluid_plot(ui, d, fluid, running, self.damper);
     }
 
     /// The lab's state for the test hooks.
@@ -373,9 +377,10 @@ fn loop_plot(ui: &mut egui::Ui, r: &LabResult, height: f32, velocity: bool) {
         });
 }
 
-/// The fluid's yield stress against the field, the running current's field marked.
-fn fluid_plot(ui: &mut egui::Ui, d: &Damper, running: f64, n: u8) {
-    let (fluid, field) = match fluid_field(d, running) {
+/// The fluid's yield stress against the field, the running current's field marked (`fluid`: the
+/// damper's fluid and that field, from [`fluid_field`]).
+fn fluid_plot(ui: &mut egui::Ui, d: &Damper, fluid: Option<(Fluid, f64)>, running: f64, n: u8) {
+    let (fluid, field) = match fluid {
         Some((f, h)) => (f, Some(h)),
         None => (Fluid::default(), None),
     };

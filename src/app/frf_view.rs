@@ -306,18 +306,14 @@ impl FrfView {
             }
         });
         let lin = match &self.result {
-            Some(Ok(p)) => p.clone(),
+            Some(Ok(p)) => p,
             Some(Err(e)) => {
                 ui.colored_label(ui.visuals().error_fg_color, e);
                 return;
             }
             None => return,
         };
-        let stepped: Vec<FrfPoint> = self
-            .stepped
-            .as_ref()
-            .map(|s| s.points.clone())
-            .unwrap_or_default();
+        let stepped: &[FrfPoint] = self.stepped.as_ref().map_or(&[], |s| &s.points);
         let unit = match (self.output.as_str(), self.input) {
             ("q1" | "q2" | "theta", Input::Theta) => "rad/rad",
             ("q1" | "q2" | "theta", _) => "rad/m",
@@ -340,7 +336,7 @@ impl FrfView {
                     true,
                 );
             }
-            if let Some(p) = peak(&lin) {
+            if let Some(p) = peak(lin) {
                 ui.label(format!(
                     "peak {:.1} dB ({:.3} {unit}) at {:.2} Hz",
                     db(p.magnitude),
@@ -357,8 +353,8 @@ impl FrfView {
             &format!("magnitude [dB re 1 {unit}]"),
             h,
             group,
-            &lin,
-            &stepped,
+            lin,
+            stepped,
             |p| db(p.magnitude),
             None,
         );
@@ -368,8 +364,8 @@ impl FrfView {
             "phase [deg]",
             h,
             group,
-            &lin,
-            &stepped,
+            lin,
+            stepped,
             |p| p.phase_deg,
             // ticks every 45 degrees, minor lines every 15
             Some([5.0, 15.0, 45.0]),

@@ -65,6 +65,8 @@ pub struct Share {
     /// The link of the scenario in `for_scenario`.
     pub link: Link,
     for_scenario: Option<Scenario>,
+    /// The scenario a link applies to ([`base_scenario`], parsed once).
+    base: Scenario,
     /// The last file exported, for the test hooks and the desktop's save window.
     pub last_export: Option<Exported>,
     /// The desktop's save window: the kind to save, if open.
@@ -87,6 +89,7 @@ impl Default for Share {
                 exact: true,
             },
             for_scenario: None,
+            base: base_scenario(),
             last_export: None,
             saving: None,
             save_path: String::new(),
@@ -104,10 +107,12 @@ pub fn base_scenario() -> Scenario {
 }
 
 impl Share {
-    /// Rebuilds the link when the scenario changed since the last call.
+    /// Rebuilds the link when the scenario changed since the last call (when the link is
+    /// needed: a hover or a click on "copy link", the test hooks; not at every frame, since a
+    /// dragged slider changes the scenario at each).
     pub fn update(&mut self, live: &LiveSim) {
         if self.for_scenario.as_ref() != Some(&live.scenario) {
-            self.link = link(&live.scenario, &base_scenario());
+            self.link = link(&live.scenario, &self.base);
             self.for_scenario = Some(live.scenario.clone());
         }
     }
@@ -137,22 +142,26 @@ impl Share {
 
     /// The top bar's share and data buttons.
     pub fn bar_ui(&mut self, ui: &mut egui::Ui, live: &mut LiveSim, pick_file: &mut bool) {
-        self.update(live);
-        let caveats = self.caveats(live);
-        let mut hover = format!(
-            "Copy a link that opens this setup: every key that differs from the default preset \
-             ({} now)",
-            self.link.pairs.len()
-        );
-        for c in &caveats {
-            hover += &format!("\n{c}");
+        let mut r = ui.button("copy link");
+        if r.hovered() || r.clicked() {
+            self.update(live);
         }
-        let r = ui.button("copy link").on_hover_text(hover);
+        if r.hovered() {
+            let mut hover = format!(
+                "Copy a link that opens this setup: every key that differs from the default \
+                 preset ({} now)",
+                self.link.pairs.len()
+            );
+            for c in self.caveats(live) {
+                hover += &format!("\n{c}");
+            }
+            r = r.on_hover_text(hover);
+        }
         if r.clicked() {
             let url = self.url();
             ui.ctx().copy_text(url.clone());
             live.messages.note(format!("link copied: {url}"));
-            for c in caveats {
+            for c in self.caveats(live) {
                 live.messages.note(c);
             }
             self.copied = Some(url);

@@ -95,14 +95,10 @@ pub fn line(ui: &mut egui::Ui, t: &SweepTable, m: &Shown, units: &[&'static str]
         .filter(|i| t.error(*i).is_some())
         .map(|i| [axis.values[i], 0.0])
         .collect();
-    let xs = axis.values.clone();
-    let nearest = move |x: f64| {
-        (0..xs.len()).min_by(|a, b| (xs[*a] - x).abs().total_cmp(&(xs[*b] - x).abs()))
-    };
-    let near = nearest.clone();
-    let table = t.clone();
-    let shown = m.clone();
-    let units_owned: Vec<&'static str> = units.to_vec();
+    // the plot's hover text borrows the table for the frame: nothing is copied
+    let xs = &axis.values;
+    let nearest =
+        |x: f64| (0..xs.len()).min_by(|a, b| (xs[*a] - x).abs().total_cmp(&(xs[*b] - x).abs()));
     let resp = Plot::new("sweep line")
         .height(ui.available_height().max(200.0))
         .x_axis_label(format!(
@@ -119,7 +115,7 @@ pub fn line(ui: &mut egui::Ui, t: &SweepTable, m: &Shown, units: &[&'static str]
                 egui_plot::HoverPosition::NearDataPoint { position, .. } => position.x,
                 egui_plot::HoverPosition::Elsewhere { position } => position.x,
             };
-            Some(point_text(&table, near(x)?, &shown, &units_owned))
+            Some(point_text(t, nearest(x)?, m, units))
         })
         .show(ui, |plot| {
             plot.line(Line::new(m.name.clone(), PlotPoints::from(pts.clone())));

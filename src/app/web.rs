@@ -115,9 +115,14 @@ pub fn panic_message() -> Option<String> {
 /// spend time on it); the last one given if the app is busy.
 pub fn state_json() -> String {
     let runner = SHARED.with(|s| s.borrow().runner.clone());
-    let fresh = runner
-        .as_ref()
-        .and_then(|r| r.app_mut::<MrArmApp>().map(|app| state(&app).to_string()));
+    let fresh = runner.as_ref().and_then(|r| {
+        r.app_mut::<MrArmApp>().map(|mut app| {
+            let app = &mut *app;
+            // the share link as the state reports it: built for the running setup
+            app.share.update(&app.live);
+            state(app).to_string()
+        })
+    });
     SHARED.with(|s| {
         let mut s = s.borrow_mut();
         if let Some(json) = fresh {
@@ -181,7 +186,6 @@ pub fn exchange(app: &mut MrArmApp) {
     if std::mem::take(&mut app.controls.pick_file) {
         open_picker();
     }
-    app.share.update(&app.live);
 }
 
 /// The app's state for the test hooks.
