@@ -6,7 +6,7 @@
 use eframe::egui::{self, FontData, FontDefinitions, FontFamily, FontTweak};
 use std::sync::Arc;
 
-/// Latin, Greek, Cyrillic and common symbols of Ubuntu Light.
+/// Latin, Greek, Cyrillic and common symbols of Ubuntu Light, without hinting instructions.
 const UBUNTU_LIGHT: &[u8] = include_bytes!("../../assets/fonts/Ubuntu-Light-subset.ttf");
 /// Latin-1 and a few punctuation marks of Hack Regular, without hinting.
 const HACK: &[u8] = include_bytes!("../../assets/fonts/Hack-Regular-subset.ttf");
