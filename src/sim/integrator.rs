@@ -18,6 +18,8 @@ pub struct Scratch {
     tmp: [f64; MAX_STATES],
     /// Probe of the last evaluation at the start of a step.
     pub probe: Probe,
+    /// Probe of the later stages (kept, so that the dampers' memos carry from step to step).
+    stage_probe: Probe,
 }
 
 impl Default for Scratch {
@@ -26,6 +28,7 @@ impl Default for Scratch {
             k: [[0.0; MAX_STATES]; 4],
             tmp: [0.0; MAX_STATES],
             probe: Probe::default(),
+            stage_probe: Probe::default(),
         }
     }
 }
@@ -52,7 +55,7 @@ pub fn first_stage(model: &Model, state: &State, sc: &mut Scratch) {
 pub fn rk4_finish(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
     let n = model.layout.len;
     let cmd = state.command;
-    let mut probe = Probe::default();
+    let probe = &mut sc.stage_probe;
     rk4_finish_with(
         &mut state.y,
         n,
@@ -60,7 +63,7 @@ pub fn rk4_finish(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
         h,
         &mut sc.k,
         &mut sc.tmp,
-        &mut |t, y, dy| rhs(model, t, y, cmd, dy, &mut probe),
+        &mut |t, y, dy| rhs(model, t, y, cmd, dy, probe),
     );
     // the dampers' plastic correctors, with the limits of the step's last evaluation
     for k in 0..2 {

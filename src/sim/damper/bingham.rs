@@ -136,7 +136,11 @@ impl Bingham {
     /// Damper force `R` [N] (> 0 resists extension) at rod speed `v` [m/s], coil current `i` [A]
     /// and viscosity `eta` [Pa s], with the regularised sign.
     pub fn force(&self, v: f64, i: f64, eta: f64) -> f64 {
-        let tau = self.fluid.yield_stress(self.field(i));
+        self.force_at(v, self.fluid.yield_stress(self.field(i)), eta)
+    }
+
+    /// [`Bingham::force`] at the yield stress `tau` [Pa] the current gives.
+    pub fn force_at(&self, v: f64, tau: f64, eta: f64) -> f64 {
         let plastic = self.yield_force(v, eta, tau) + self.seal_friction;
         self.viscous_coefficient(eta) * v + plastic * (v / self.smooth_velocity).ltanh()
     }
@@ -149,7 +153,11 @@ impl Bingham {
     /// vanishes at rest and acts with the viscous term, so the slider's limit changes only with
     /// the current and the temperature.
     pub fn elastic_force(&self, v: f64, e: f64, i: f64, eta: f64) -> ElasticForce {
-        let tau = self.fluid.yield_stress(self.field(i));
+        self.elastic_force_at(v, e, self.fluid.yield_stress(self.field(i)), eta)
+    }
+
+    /// [`Bingham::elastic_force`] at the yield stress `tau` [Pa] the current gives.
+    pub fn elastic_force_at(&self, v: f64, e: f64, tau: f64, eta: f64) -> ElasticForce {
         let hold = self.yield_force(0.0, eta, tau) + self.seal_friction;
         let flow = (self.yield_force(v, eta, tau) - self.yield_force(0.0, eta, tau)) * v.signum();
         let k = self.preyield_stiffness;

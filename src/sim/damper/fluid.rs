@@ -77,6 +77,37 @@ impl Fluid {
     pub fn yield_stress(&self, h: f64) -> f64 {
         self.tau_saturation() * (CARLSON_FIELD * h.abs()).ltanh()
     }
+
+    /// [`Fluid::yield_stress`], reusing the hyperbolic tangent that `memo` holds when the field is
+    /// the one it was computed for (the same bits as without it).
+    pub fn yield_stress_memo(&self, h: f64, memo: &mut YieldMemo) -> f64 {
+        let a = CARLSON_FIELD * h.abs();
+        if memo.argument.to_bits() != a.to_bits() {
+            *memo = YieldMemo {
+                argument: a,
+                tanh: a.ltanh(),
+            };
+        }
+        self.tau_saturation() * memo.tanh
+    }
+}
+
+/// The last field of [`Fluid::yield_stress_memo`] and its saturation curve (empty: NaN).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct YieldMemo {
+    /// `CARLSON_FIELD |H|` [-].
+    pub argument: f64,
+    /// Its hyperbolic tangent [-].
+    pub tanh: f64,
+}
+
+impl Default for YieldMemo {
+    fn default() -> Self {
+        YieldMemo {
+            argument: f64::NAN,
+            tanh: f64::NAN,
+        }
+    }
 }
 
 impl Default for Fluid {

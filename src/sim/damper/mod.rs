@@ -13,10 +13,11 @@ pub mod thermal;
 
 use bingham::Bingham;
 use bouc_wen::BoucWen;
+use fluid::YieldMemo;
 use maxwell::Maxwell;
 use rotary_shear::RotaryShear;
 use serde::{Deserialize, Serialize};
-use thermal::Thermal;
+use thermal::{Thermal, ViscosityMemo};
 
 /// Number of state slots of one damper: temperature [degC], absorbed energy [J], then up to three
 /// model states (bingham: effective current [A], elastic pre-yield deflection [m]; maxwell:
@@ -172,6 +173,20 @@ pub struct DamperOutput {
     /// Largest elastic pre-yield deflection [m] (Bingham with `preyield_stiffness > 0`), which
     /// [`Damper::project`] enforces after each step; 0 for the others.
     pub elastic_limit: f64,
+    /// What the evaluation computed that the next one may reuse (see [`DamperMemo`]).
+    pub memo: DamperMemo,
+}
+
+/// The transcendental functions of a damper's last evaluation, which the next evaluation of the
+/// same damper reuses when its temperature and field call for the same values: a run's
+/// right-hand side hands each damper its previous output's memo. With or without it the results
+/// are the same bits; an empty memo (the default) computes everything.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DamperMemo {
+    /// The viscosity's exponential at the last temperature anchor.
+    pub viscosity: ViscosityMemo,
+    /// The yield stress's saturation curve at the last field.
+    pub yield_stress: YieldMemo,
 }
 
 impl Damper {
@@ -238,41 +253,60 @@ impl Damper {
     /// Evaluates the damper at stroke `x` [m] (from its nominal length), rod speed `v` [m/s] and
     /// commanded current `i_cmd` [A]; writes the slot rates into `ds`.
     pub fn eval(&self, x: f64, v: f64, i_cmd: f64, s: &[f64], ds: &mut [f64]) -> DamperOutput {
+        self.eval_memo(x, v, i_cmd, s, ds, DamperMemo::default())
+    }
+
+    /// [`Damper::eval`] reusing `memo`, the memo of this damper's previous output (the same
+    /// result, fewer calls to libm).
+    pub fn eval_memo(
+        &self,
+        x: f64,
+        v: f64,
+        i_cmd: f64,
+        s: &[f64],
+        ds: &mut [f64],
+        mut memo: DamperMemo,
+    ) -> DamperOutput {
         let temp = s[SLOT_TEMPERATURE];
         let mut out = DamperOutput::default();
+        let viscosity = |memo: &mut DamperMemo| {
+            self.thermal
+                .viscosity_factor_memo(temp, &mut memo.viscosity)
+        };
         let mut stored_rate = 0.0;
         ds[2..DAMPER_SLOTS].fill(0.0);
         match &self.kind {
             DamperKind::None => {}
-            DamperKind::Viscous(c) => {
-                out.force = c.damping * self.thermal.viscosity_factor(temp) * v
-            }
+            DamperKind::Viscous(c) => out.force = c.damping * viscosity(&mut memo) * v,
             DamperKind::Bingham(b) => {
                 let (i, di) = lagged_current(b.response_time, s[2], i_cmd);
                 ds[2] = di;
-                let eta = b.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
+                let eta = b.fluid.viscosity_40 * viscosity(&mut memo);
+                let tau = b
+                    .fluid
+                    .yield_stress_memo(b.field(i), &mut memo.yield_stress);
                 if b.preyield_stiffness > 0.0 {
-                    let el = b.elastic_force(v, s[SLOT_ELASTIC], i, eta);
+                    let el = b.elastic_force_at(v, s[SLOT_ELASTIC], tau, eta);
                     ds[SLOT_ELASTIC] = el.rate;
                     stored_rate = el.stored;
                     out.elastic_limit = el.limit;
                     out.force = el.force;
                 } else {
-                    out.force = b.force(v, i, eta);
+                    out.force = b.force_at(v, tau, eta);
                 }
                 out.current = i;
             }
             DamperKind::RotaryShear(r) => {
                 let (i, di) = lagged_current(r.shear_response_time, s[2], i_cmd);
                 ds[2] = di;
-                let eta = r.shear_fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
+                let eta = r.shear_fluid.viscosity_40 * viscosity(&mut memo);
                 out.force = r.torque(v, i, eta);
                 out.current = i;
             }
             DamperKind::Maxwell(m) => {
                 let (i, di) = lagged_current(m.inner.response_time, s[2], i_cmd);
                 ds[2] = di;
-                let eta = m.inner.fluid.viscosity_40 * self.thermal.viscosity_factor(temp);
+                let eta = m.inner.fluid.viscosity_40 * viscosity(&mut memo);
                 let (f, dfs) = m.rates(x, v, s[3], i, eta);
                 ds[3] = dfs;
                 // the series spring stores F_s^2 / (2 c_s), the parallel spring and preload their share
@@ -299,6 +333,7 @@ impl Damper {
         out.dissipated = power - stored_rate;
         ds[SLOT_ENERGY] = power;
         ds[SLOT_TEMPERATURE] = self.thermal.rate(out.dissipated, temp);
+        out.memo = memo;
         out
     }
 

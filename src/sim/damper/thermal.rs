@@ -43,7 +43,62 @@ impl Thermal {
     }
 
     /// Viscosity factor `exp(-k (T - T_ref))` [-] at temperature `t` [degC].
+    ///
+    /// Evaluated as `exp(-k (T_a - T_ref)) exp(-k (T - T_a))` about the nearest anchor `T_a` on a
+    /// grid of [`ANCHOR_SPACING`]: the first factor through libm, the second by its series to the
+    /// fourth power, whose first omitted term is below 1e-22 of the result. The result is a
+    /// function of `t` alone and agrees with the exponential to rounding (1e-15 from -40 to
+    /// 200 degC, `tests/damper_memo.rs`), and a caller that keeps a
+    /// [`ViscosityMemo`] (a damper during a run) calls libm again only when the temperature
+    /// moves to another anchor (every 4 mK).
     pub fn viscosity_factor(&self, t: f64) -> f64 {
-        (-self.viscosity_coefficient * (t - self.reference)).lexp()
+        self.viscosity_factor_memo(t, &mut ViscosityMemo::default())
+    }
+
+    /// [`Thermal::viscosity_factor`], reusing the anchor's exponential that `memo` holds when it
+    /// is the one `t` needs.
+    pub fn viscosity_factor_memo(&self, t: f64, memo: &mut ViscosityMemo) -> f64 {
+        let k = self.viscosity_coefficient;
+        let anchor = (t / ANCHOR_SPACING).round() * ANCHOR_SPACING;
+        let d = -k * (t - anchor);
+        if d.is_nan() || d.abs() > SERIES_REACH {
+            // a steep law (k beyond 0.05 1/K), or a temperature that is not finite
+            return (-k * (t - self.reference)).lexp();
+        }
+        let exponent = -k * (anchor - self.reference);
+        if memo.exponent.to_bits() != exponent.to_bits() {
+            *memo = ViscosityMemo {
+                exponent,
+                factor: exponent.lexp(),
+            };
+        }
+        memo.factor * (1.0 + d * (1.0 + d * (0.5 + d * (1.0 / 6.0 + d * (1.0 / 24.0)))))
+    }
+}
+
+/// Spacing of the anchor temperatures of [`Thermal::viscosity_factor`] [K] (a power of two, so
+/// that the anchors are exact).
+pub const ANCHOR_SPACING: f64 = 1.0 / 256.0;
+
+/// Largest exponent `|k (T - T_a)|` that the series of [`Thermal::viscosity_factor`] covers [-]:
+/// its first omitted term, `d^5 / 120`, is then below 1e-22; beyond it (a law steeper than
+/// 0.05 1/K) the factor comes from libm directly.
+pub const SERIES_REACH: f64 = 1e-4;
+
+/// The exponential at the last anchor of [`Thermal::viscosity_factor_memo`] (empty: NaN).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViscosityMemo {
+    /// `-k (T_a - T_ref)` [-].
+    pub exponent: f64,
+    /// Its exponential [-].
+    pub factor: f64,
+}
+
+impl Default for ViscosityMemo {
+    fn default() -> Self {
+        ViscosityMemo {
+            exponent: f64::NAN,
+            factor: f64::NAN,
+        }
     }
 }
