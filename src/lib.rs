@@ -2,7 +2,7 @@
 //! controllable magnetorheological dampers.
 //!
 //! [`sim`] is the simulation core (no GUI, clock or file system); [`presets`] embeds the preset
-//! scenarios and their data files; `cli` is the command line and `app` (feature `app`) the
+//! scenarios and their data files; [`sweep_worker`] answers the page's sweep workers; `cli` is the command line and `app` (feature `app`) the
 //! interactive simulator for the desktop and the browser.
 
 #[cfg(feature = "app")]
@@ -11,3 +11,4 @@ pub mod app;
 pub mod cli;
 pub mod presets;
 pub mod sim;
+pub mod sweep_worker;

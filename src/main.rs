@@ -86,14 +86,6 @@ pub fn mrarm_advance(seconds: f64) {
     mrarm::app::web::advance(seconds)
 }
 
-/// The sweep view's Web Worker (web/sweep_worker.js) runs each message through this: a setup is
-/// kept, a point is answered with its metrics or its error (JSON text).
-#[cfg(target_arch = "wasm32")]
-#[wasm_bindgen::prelude::wasm_bindgen]
-pub fn mrarm_sweep_worker(message: &str) -> String {
-    mrarm::app::sweep_workers::worker_message(message)
-}
-
 /// The panic message, if the app panicked (the page polls it to show a readable message).
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen]

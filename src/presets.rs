@@ -76,6 +76,16 @@ pub fn read_data(path: &str) -> SimResult<String> {
         })
 }
 
+/// Reads a data file named in a scenario from `files` (name, text), the files a user loaded,
+/// and otherwise from the embedded ones ([`read_data`]); the path's last component selects it.
+pub fn read_data_from(files: &[(String, String)], path: &str) -> SimResult<String> {
+    let name = path.rsplit(['/', '\\']).next().unwrap_or(path);
+    match files.iter().find(|(n, _)| n == name) {
+        Some((_, text)) => Ok(text.clone()),
+        None => read_data(path),
+    }
+}
+
 /// The first comment line of a preset: its one-line description.
 pub fn description(p: &Preset) -> &'static str {
     p.text

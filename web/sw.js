@@ -2,9 +2,10 @@
 // Network first: online, every request goes to the server (so a new build is picked up at once)
 // and its answer is kept in the cache; offline, the kept answer is served. The page's files are
 // cached when the worker installs, so the first visit already leaves everything needed.
-const CACHE = "mrarm-v1";
+const CACHE = "mrarm-v2";
 const FILES = ["./", "./index.html", "./mrarm.js", "./mrarm_bg.wasm", "./manifest.json",
-  "./icons/icon-192.png", "./icons/icon-512.png", "./sweep_worker.js"];
+  "./icons/icon-192.png", "./icons/icon-512.png", "./sweep_worker.js", "./mrarm_sweep.js",
+  "./mrarm_sweep_bg.wasm"];
 
 self.addEventListener("install", (event) => {
   event.waitUntil(caches.open(CACHE).then((cache) => cache.addAll(FILES)).then(() => self.skipWaiting()));

@@ -1,12 +1,12 @@
-// A Web Worker of the sweep view (src/app/sweep_workers.rs). It loads the page's own wasm module
-// (mrarm.js; its main does nothing without a document) and runs the core through the exported
-// mrarm_sweep_worker: a setup (the scenario, data files, metrics) is kept; points arrive in
+// A Web Worker of the sweep view (src/app/sweep_workers.rs). It loads the workers' wasm module
+// (mrarm_sweep.js: the core without the app, built for speed, src/bin/mrarm_sweep.rs) and runs
+// the core through the exported mrarm_sweep_worker (src/sweep_worker.rs): a setup (the scenario, data files, metrics) is kept; points arrive in
 // batches and wait in a queue here, so that the worker never waits for the page's busy thread;
 // it runs one, answers it (its metrics or its error) and yields, so that a cancel, which empties
 // the queue, is read between two points.
-import init, { mrarm_sweep_worker } from "./mrarm.js";
+import init, { mrarm_sweep_worker } from "./mrarm_sweep.js";
 
-const ready = init({ module_or_path: "./mrarm_bg.wasm" });
+const ready = init({ module_or_path: "./mrarm_sweep_bg.wasm" });
 const queue = [];
 let busy = false;
 // a yield without setTimeout's 4 ms clamp

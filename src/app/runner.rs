@@ -429,11 +429,7 @@ fn diff(prefix: &str, a: &toml::Value, b: &toml::Value, out: &mut Vec<String>) {
 /// A data file by path: one in `data` (loaded by the user, matched by its file name), else a
 /// preset's embedded one.
 pub fn read_data(data: &[(String, String)], path: &str) -> Result<String, SimError> {
-    let name = path.rsplit(['/', '\\']).next().unwrap_or(path);
-    match data.iter().find(|(n, _)| n == name) {
-        Some((_, text)) => Ok(text.clone()),
-        None => presets::read_data(path),
-    }
+    presets::read_data_from(data, path)
 }
 
 fn build(s: &Scenario, data: &[(String, String)]) -> Result<Model, SimError> {

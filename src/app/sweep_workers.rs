@@ -1,10 +1,10 @@
 //! Running a sweep's points in the browser on Web Workers.
 //!
 //! The page starts `navigator.hardwareConcurrency` module workers (at least one) from
-//! `sweep_worker.js`, once, and keeps them. Each loads this same wasm module (`mrarm.js`,
-//! already in the browser's cache; its `main` does nothing without a document) and answers
-//! through the exported `mrarm_sweep_worker` ([`worker_message`]): a job first sends every worker
-//! its setup (the scenario as TOML, the data files, the metrics), then a batch of points each,
+//! `sweep_worker.js`, once, and keeps them. Each loads the workers' own wasm module
+//! (`mrarm_sweep.js`: the core without the app, built for speed, `src/bin/mrarm_sweep.rs`) and
+//! answers through its exported `mrarm_sweep_worker` ([`crate::sweep_worker::message`]): a job
+//! first sends every worker its setup (the scenario as TOML, the data files, the metrics), then a batch of points each,
 //! which wait in the worker's own queue; answers (each point's metrics or its error) top a
 //! worker's batch up when it runs low. The batches keep the workers busy through the page's
 //! long frames (a software-rendered frame can take a quarter of a second, and the answers wait
@@ -17,7 +17,6 @@ use super::runner::read_data;
 use super::sweep::JobSpec;
 use crate::sim::sweep::point_metrics;
 use crate::sim::sweep::table::PointResult;
-use crate::sim::Scenario;
 use std::cell::RefCell;
 use std::collections::{BTreeSet, VecDeque};
 use wasm_bindgen::prelude::*;
@@ -279,82 +278,4 @@ fn answer(p: &mut Pool, w: usize, data: &JsValue) {
         }
     }
     dispatch(p, w);
-}
-
-/// What a worker keeps between messages: the job's number, scenario, data files and metrics.
-struct Setup {
-    gen: u64,
-    base: Result<Scenario, String>,
-    data: Vec<(String, String)>,
-    metrics: Vec<String>,
-}
-
-thread_local! {
-    static SETUP: RefCell<Option<Setup>> = const { RefCell::new(None) };
-}
-
-#[derive(serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-enum Message {
-    Setup {
-        gen: u64,
-        toml: String,
-        data: Vec<(String, String)>,
-        metrics: Vec<String>,
-    },
-    Point {
-        gen: u64,
-        i: usize,
-        overrides: Vec<String>,
-    },
-}
-
-/// The worker's side (exported as `mrarm_sweep_worker`): a setup message is kept and answered
-/// with nothing; a point is run with the core's [`point_metrics`] and answered with its metrics
-/// or its error, as JSON text. Never panics on a bad message: it answers an error.
-pub fn worker_message(text: &str) -> String {
-    let msg: Message = match serde_json::from_str(text) {
-        Ok(m) => m,
-        Err(e) => {
-            return serde_json::json!({"gen": -1, "i": -1, "error": e.to_string()}).to_string()
-        }
-    };
-    match msg {
-        Message::Setup {
-            gen,
-            toml,
-            data,
-            metrics,
-        } => {
-            let base = Scenario::from_toml_str(&toml, "sweep").map_err(|e| e.to_string());
-            SETUP.with(|s| {
-                *s.borrow_mut() = Some(Setup {
-                    gen,
-                    base,
-                    data,
-                    metrics,
-                })
-            });
-            String::new()
-        }
-        Message::Point { gen, i, overrides } => SETUP.with(|s| {
-            let s = s.borrow();
-            let r = match s.as_ref() {
-                Some(s) if s.gen == gen => match &s.base {
-                    Ok(base) => {
-                        let read = |path: &str| read_data(&s.data, path);
-                        point_metrics(base, &overrides, &s.metrics, &read)
-                            .map_err(|e| e.to_string())
-                    }
-                    Err(e) => Err(format!("the sweep's scenario: {e}")),
-                },
-                _ => Err("the worker has no setup for this sweep".into()),
-            };
-            match r {
-                Ok(values) => serde_json::json!({"gen": gen, "i": i, "values": values}),
-                Err(e) => serde_json::json!({"gen": gen, "i": i, "error": e}),
-            }
-            .to_string()
-        }),
-    }
 }
