@@ -84,6 +84,24 @@ fn below_four_frames_per_second_the_run_falls_behind_and_names_the_frame_rate() 
 }
 
 #[test]
+fn one_long_pause_at_a_good_frame_rate_is_named_as_a_pause() {
+    let mut live = live();
+    // 5 frames per second, one frame 0.6 s after the last (a hidden page, a pause of the
+    // browser), then 5 frames per second again for 0.8 s
+    run(&mut live, 10, 0.2, &mut free_clock());
+    run(&mut live, 1, 0.6, &mut free_clock());
+    run(&mut live, 4, 0.2, &mut free_clock());
+    assert_eq!(live.pace.limit, Limit::FrameRate);
+    assert!(live.pace.fps() >= 1.0 / MAX_FRAME_DT, "{}", live.pace.fps());
+    let note = live.pace.behind().expect("a note while behind");
+    assert!(note.contains("a pause of 0.60 s"), "{note}");
+    assert!(!note.contains("frames per second"), "{note}");
+    // and two seconds later it has caught up with the wall clock again
+    run(&mut live, 10, 0.2, &mut free_clock());
+    assert!(live.pace.behind().is_none(), "{:?}", live.pace.behind());
+}
+
+#[test]
 fn a_computation_that_overruns_its_share_of_the_frame_stops_and_says_so() {
     let mut live = live();
     // every chunk costs 50 ms of wall-clock time: at 4 frames per second the budget is

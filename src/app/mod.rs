@@ -88,6 +88,9 @@ pub struct MrArmApp {
     pub realtime_factor: f64,
     /// Frames drawn.
     pub frames: u64,
+    /// In the browser: when the first frame's ui was laid out, in milliseconds since the page's
+    /// navigation started (`performance.now()`); its painting follows. The test hooks report it.
+    pub first_frame_ms: Option<f64>,
     /// Whether the custom wgpu scene could be set up.
     pub wgpu_ready: bool,
     /// The graphics backend in use (e.g. `BrowserWebGpu`, `Gl`, `Vulkan`).
@@ -139,6 +142,7 @@ impl MrArmApp {
             frame_times: FrameTimes::default(),
             realtime_factor: 0.0,
             frames: 0,
+            first_frame_ms: None,
             wgpu_ready,
             backend,
             plots: Plots::default(),
@@ -337,6 +341,10 @@ impl eframe::App for MrArmApp {
         self.share.save_window(ui.ctx(), &mut self.live);
         if self.live.run_state() == runner::RunState::Running && !self.sweep.running() {
             ui.ctx().request_repaint();
+        }
+        #[cfg(target_arch = "wasm32")]
+        if self.frames == 0 {
+            self.first_frame_ms = web::since_navigation_ms();
         }
         self.frames += 1;
         #[cfg(not(target_arch = "wasm32"))]

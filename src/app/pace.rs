@@ -37,6 +37,8 @@ pub struct Pace {
     fps: f64,
     /// What limited the latest frame that fell behind.
     pub limit: Limit,
+    /// The interval of the latest frame that fell behind for its length [s].
+    long_frame: f64,
 }
 
 impl Pace {
@@ -56,6 +58,9 @@ impl Pace {
         }
         if done < wanted * KEEPING_UP {
             self.limit = limit;
+            if limit == Limit::FrameRate {
+                self.long_frame = interval;
+            }
         }
     }
 
@@ -87,10 +92,15 @@ impl Pace {
             return None;
         }
         let why = match self.limit {
-            Limit::FrameRate => format!(
+            // a low frame rate, or one long pause between frames at an otherwise good rate
+            Limit::FrameRate if self.fps < 1.0 / MAX_FRAME_DT => format!(
                 "{:.1} frames per second is below the {:.0} the simulation keeps up with",
                 self.fps,
                 1.0 / MAX_FRAME_DT
+            ),
+            Limit::FrameRate => format!(
+                "a pause of {:.2} s between two frames, longer than the {:.2} s a frame makes up",
+                self.long_frame, MAX_FRAME_DT
             ),
             Limit::Cpu | Limit::None => format!(
                 "the simulation needs more than {:.0} % of each frame on this computer",

@@ -27,6 +27,11 @@ fn document() -> Option<web_sys::Document> {
     web_sys::window()?.document()
 }
 
+/// Milliseconds since the page's navigation started (the browser's `performance.now()`).
+pub fn since_navigation_ms() -> Option<f64> {
+    Some(web_sys::window()?.performance()?.now())
+}
+
 /// Shows `text` in the page's message box (and hides the loading indicator).
 pub fn show_message(text: &str) {
     if let Some(doc) = document() {
@@ -231,6 +236,7 @@ pub fn state(app: &MrArmApp) -> serde_json::Value {
     let mut v = serde_json::json!({
         "t": s.t,
         "frames": app.frames,
+        "first_frame_ms": app.first_frame_ms,
         "dC": s.d_c,
         "rms_dC": sum.rms_d_c,
         "peak_dC": sum.peak_d_c,

@@ -68,6 +68,15 @@ async function openPage(ctx, query, errors) {
   const page = await ctx.newPage();
   page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
   page.on("pageerror", (e) => errors.push(String(e)));
+  // the times of the page's first animation frames (the first frame's check reads them)
+  await page.addInitScript(() => {
+    window.mrarmFrames = [];
+    const tick = () => {
+      window.mrarmFrames.push(performance.now());
+      if (window.mrarmFrames.length < 1000) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
   const t0 = Date.now();
   await page.goto(url + query);
   const s = await waitFor(page, (s) => s.frames >= 1, 90000, "the first frame");
@@ -120,12 +129,19 @@ for (const [mode, flags] of Object.entries(modes)) {
   try {
     const errors = [];
     const { page, firstFrameMs, s } = await openPage(ctx, "?terrain.height=0.05&arm.c1=9000", errors);
-    console.log(`  first frame after ${firstFrameMs} ms, backend ${s.backend}`);
+    console.log(`  first frame seen by the test after ${firstFrameMs} ms (it asks every 200 ms), backend ${s.backend}`);
     check(s.wgpu === true, `the wgpu scene pipeline is installed (${s.backend})`);
     check(mode === "webgpu" ? s.backend === "BrowserWebGpu" : s.backend === "Gl", `${mode} backend in use`);
     check(Math.abs(s.params["terrain.height"] - 0.05) < 1e-12 && Math.abs(s.params["arm.c1"] - 9000) < 1e-9, "URL parameters are applied");
     const later = await waitFor(page, (x) => x.t > 1.0, 60000, "simulated time to advance");
     check(later.t > s.t, `simulated time advances (${s.t.toFixed(2)} s -> ${later.t.toFixed(2)} s)`);
+    // the page's own clock since navigation: the app's first frame laid out, and the first
+    // animation frame after it, which runs once that frame was painted
+    const laid = later.first_frame_ms;
+    const drawn = await page.evaluate((t) => (window.mrarmFrames || []).find((x) => x > t), laid);
+    const ms = (v) => (typeof v === "number" ? v.toFixed(0) : "?");
+    console.log(`  first frame by the page's clock: laid out ${ms(laid)} ms, drawn by ${ms(drawn)} ms after navigation`);
+    check(laid > 0 && drawn > laid && drawn <= firstFrameMs, `the page timed its first frame (${ms(laid)} / ${ms(drawn)} ms, seen at ${firstFrameMs} ms)`);
     await waitFor(page, (x) => x.t > 2.6, 60000, "the robot to reach the bump");
     const shot = await page.screenshot({ path: path.join(shots, `${mode}.png`) });
     const hull = pixels(shot, (r, g, b) => Math.abs(r - 77) < 20 && Math.abs(g - 102) < 20 && Math.abs(b - 71) < 20);

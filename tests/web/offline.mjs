@@ -77,8 +77,11 @@ export async function slowMachineCheck({ browser, url, state, waitFor, check }) 
       const ratio = (b.sim - a.sim) / (b.wall - a.wall);
       console.log(`  CPU throttled ${rate}x: ${fps.toFixed(1)} frames per second, ${ratio.toFixed(2)}x real time, pace ${JSON.stringify(b.pace)}`);
       if (fps >= 4.5) {
-        check(ratio > 0.9 && ratio < 1.1 && !b.pace.behind,
-          `at ${fps.toFixed(1)} frames per second (CPU ${rate}x slower) the run keeps to real time (${ratio.toFixed(2)}x) and shows no note`);
+        // a note may name one long pause between frames (software rendering stalls now and
+        // then), never the frame rate
+        const note = b.pace.behind;
+        check(ratio > 0.9 && ratio < 1.1 && (!note || note.includes("a pause of")),
+          `at ${fps.toFixed(1)} frames per second (CPU ${rate}x slower) the run keeps to real time (${ratio.toFixed(2)}x) and shows no note on the frame rate${note ? ` (${note})` : ""}`);
       } else if (fps < 3.5) {
         check(b.pace.behind && b.pace.behind.includes("frames per second"),
           `at ${fps.toFixed(1)} frames per second (CPU ${rate}x slower) the page says it cannot keep up: ${b.pace.behind}`);
