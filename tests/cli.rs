@@ -1,7 +1,7 @@
 //! The `mrarm` binary end to end: every preset, the CSV columns and JSON names of MODEL.md
 //! section 12, overrides, the damper rig, and errors on bad input.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn mrarm(args: &[&str]) -> Output {
@@ -337,4 +337,61 @@ fn keys_lists_every_key_as_json_with_the_documented_fields() {
         .any(|c| c == "skyhook"));
     let seed = list.iter().find(|e| e["key"] == "terrain.seed").unwrap();
     assert!(seed["max"].is_null());
+}
+
+/// An output path that is there and is not a regular file (a symbolic link, `/dev/null`) is
+/// written in place: the temporary file and rename that protect a regular file from a killed run
+/// would replace it with a plain file (a `--summary /dev/null` once turned the machine's
+/// `/dev/null` into a file, and later builds read junk from it).
+#[cfg(unix)]
+#[test]
+fn outputs_write_through_links_and_devices() {
+    let real = tmp("summary-target.json");
+    std::fs::write(&real, "old").unwrap();
+    let link = tmp("summary-link.json");
+    let _ = std::fs::remove_file(&link);
+    std::os::unix::fs::symlink(&real, &link).unwrap();
+    let out = mrarm(&[
+        "simulate",
+        "default",
+        "--set",
+        "sim.duration=0.5",
+        "--summary",
+        link.to_str().unwrap(),
+        "--out",
+        link.with_extension("csv").to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let meta = std::fs::symlink_metadata(&link).unwrap();
+    assert!(meta.file_type().is_symlink(), "the link was replaced");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&real).unwrap()).unwrap();
+    assert!(json["rms_dC"].as_f64().unwrap() >= 0.0, "{json}");
+    // a character device stays one (only where /dev/null is one to begin with)
+    use std::os::unix::fs::FileTypeExt;
+    let null = Path::new("/dev/null");
+    if std::fs::metadata(null).is_ok_and(|m| m.file_type().is_char_device()) {
+        let out = mrarm(&[
+            "simulate",
+            "default",
+            "--set",
+            "sim.duration=0.5",
+            "--summary",
+            "/dev/null",
+            "--out",
+            "/dev/null",
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let m = std::fs::metadata(null).unwrap();
+        assert!(m.file_type().is_char_device(), "/dev/null was replaced");
+        assert!(!Path::new("/dev/null.tmp").exists());
+    }
 }

@@ -49,6 +49,8 @@ fn the_viscosity_factor_is_the_exponential_to_rounding() {
         (-0.3 * (t - steep.reference)).lexp()
     );
     assert!(Thermal::default().viscosity_factor(f64::NAN).is_nan());
+    // empty memos (and so default probes) compare equal
+    assert_eq!(DamperMemo::default(), DamperMemo::default());
     assert_eq!(Thermal::default().viscosity_factor(f64::INFINITY), 0.0);
 }
 
@@ -72,10 +74,22 @@ fn a_memo_changes_no_bit_and_saves_the_exponential() {
     let expected = (0.1 / ANCHOR_SPACING) as i32;
     assert!((anchors - expected).abs() <= 2, "{anchors} anchors");
 
-    // the yield stress: the same bits, and a memo that follows a change of field
+    // the yield stress: the same bits, and a memo that follows a change of field (an infinite
+    // field, NaN and 0 included: none is taken for the empty memo)
     let fluid = Fluid::default();
     let mut y = YieldMemo::default();
-    for h in [0.0, 5e4, 5e4, 1.2e5, -1.2e5, 3e5, 5e4] {
+    for h in [
+        0.0,
+        5e4,
+        5e4,
+        1.2e5,
+        -1.2e5,
+        3e5,
+        f64::INFINITY,
+        5e4,
+        f64::NAN,
+        0.0,
+    ] {
         assert_eq!(
             fluid.yield_stress_memo(h, &mut y).to_bits(),
             fluid.yield_stress(h).to_bits(),

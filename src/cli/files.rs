@@ -69,7 +69,7 @@ pub fn load_model(arg: &str, overrides: &[String]) -> SimResult<Model> {
 /// Writes text to a file, naming it on failure.
 pub fn write_file(path: &Path, text: &str) -> SimResult<()> {
     let file = Atomic::create(path)?;
-    std::fs::write(&file.tmp, text).map_err(|e| io_error(&file.tmp, e))?;
+    std::fs::write(file.target(), text).map_err(|e| io_error(file.target(), e))?;
     file.commit()
 }
 
@@ -81,24 +81,38 @@ fn io_error(path: &Path, e: std::io::Error) -> SimError {
 }
 
 /// A file written under a temporary name beside its final one and renamed when complete, so a
-/// killed run never leaves a truncated file under the final name.
+/// killed run never leaves a truncated file under the final name. A path that is there and is not
+/// a regular file (`/dev/null`, `/dev/stdout`, a named pipe, a symbolic link) is written in place:
+/// a rename would replace it with a plain file.
 struct Atomic {
-    tmp: PathBuf,
+    tmp: Option<PathBuf>,
     path: PathBuf,
 }
 
 impl Atomic {
     fn create(path: &Path) -> SimResult<Atomic> {
-        let mut name = path.file_name().unwrap_or_default().to_os_string();
-        name.push(".tmp");
+        let in_place = std::fs::symlink_metadata(path).is_ok_and(|m| !m.file_type().is_file());
+        let tmp = (!in_place).then(|| {
+            let mut name = path.file_name().unwrap_or_default().to_os_string();
+            name.push(".tmp");
+            path.with_file_name(name)
+        });
         Ok(Atomic {
-            tmp: path.with_file_name(name),
+            tmp,
             path: path.to_path_buf(),
         })
     }
 
+    /// Where the text goes until [`Atomic::commit`].
+    fn target(&self) -> &Path {
+        self.tmp.as_deref().unwrap_or(&self.path)
+    }
+
     fn commit(self) -> SimResult<()> {
-        std::fs::rename(&self.tmp, &self.path).map_err(|e| io_error(&self.path, e))
+        match &self.tmp {
+            Some(tmp) => std::fs::rename(tmp, &self.path).map_err(|e| io_error(&self.path, e)),
+            None => Ok(()),
+        }
     }
 }
 
@@ -114,11 +128,11 @@ impl CsvFile {
     /// Creates the file and writes the header.
     pub fn create<H: AsRef<str>>(path: &Path, header: &[H]) -> SimResult<CsvFile> {
         let file = Atomic::create(path)?;
-        let f = std::fs::File::create(&file.tmp).map_err(|e| io_error(&file.tmp, e))?;
+        let f = std::fs::File::create(file.target()).map_err(|e| io_error(file.target(), e))?;
         let mut writer = csv::Writer::from_writer(std::io::BufWriter::new(f));
         writer
             .write_record(header.iter().map(|h| h.as_ref()))
-            .map_err(|e| io_error(&file.tmp, e.into()))?;
+            .map_err(|e| io_error(file.target(), e.into()))?;
         Ok(CsvFile {
             file,
             writer,
@@ -134,18 +148,18 @@ impl CsvFile {
             let _ = write!(self.field, "{v}");
             self.writer
                 .write_field(&self.field)
-                .map_err(|e| io_error(&self.file.tmp, e.into()))?;
+                .map_err(|e| io_error(self.file.target(), e.into()))?;
         }
         self.writer
             .write_record(None::<&[u8]>)
-            .map_err(|e| io_error(&self.file.tmp, e.into()))
+            .map_err(|e| io_error(self.file.target(), e.into()))
     }
 
     /// Flushes the file and gives it its final name.
     pub fn finish(mut self) -> SimResult<()> {
         self.writer
             .flush()
-            .map_err(|e| io_error(&self.file.tmp, e))?;
+            .map_err(|e| io_error(self.file.target(), e))?;
         drop(self.writer);
         self.file.commit()
     }

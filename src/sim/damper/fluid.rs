@@ -92,7 +92,9 @@ impl Fluid {
     }
 }
 
-/// The last field of [`Fluid::yield_stress_memo`] and its saturation curve (empty: NaN).
+/// The last field of [`Fluid::yield_stress_memo`] and its saturation curve. Empty, its argument
+/// is -1, which no field gives (the argument is `|H|` scaled, or NaN), and two empty memos
+/// compare equal.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct YieldMemo {
     /// `CARLSON_FIELD |H|` [-].
@@ -104,8 +106,8 @@ pub struct YieldMemo {
 impl Default for YieldMemo {
     fn default() -> Self {
         YieldMemo {
-            argument: f64::NAN,
-            tanh: f64::NAN,
+            argument: -1.0,
+            tanh: 0.0,
         }
     }
 }

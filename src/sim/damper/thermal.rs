@@ -85,7 +85,9 @@ pub const ANCHOR_SPACING: f64 = 1.0 / 256.0;
 /// 0.05 1/K) the factor comes from libm directly.
 pub const SERIES_REACH: f64 = 1e-4;
 
-/// The exponential at the last anchor of [`Thermal::viscosity_factor_memo`] (empty: NaN).
+/// The exponential at the last anchor of [`Thermal::viscosity_factor_memo`]. Empty, its exponent
+/// is infinite, which no anchor's is (an infinite or NaN temperature takes the direct path), and
+/// two empty memos compare equal.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViscosityMemo {
     /// `-k (T_a - T_ref)` [-].
@@ -97,8 +99,8 @@ pub struct ViscosityMemo {
 impl Default for ViscosityMemo {
     fn default() -> Self {
         ViscosityMemo {
-            exponent: f64::NAN,
-            factor: f64::NAN,
+            exponent: f64::INFINITY,
+            factor: 0.0,
         }
     }
 }
