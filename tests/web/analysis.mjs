@@ -6,6 +6,7 @@
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
+import { centre } from "./pointer.mjs";
 import { PNG } from "pngjs";
 
 function nativeBinary() {
@@ -13,7 +14,6 @@ function nativeBinary() {
   return candidates.find((p) => p && fs.existsSync(p));
 }
 
-const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
 
 // Pixels of a colour (within 25 per channel) inside a region given in the app's points.
 function count(buf, [cr, cg, cb], region, k) {

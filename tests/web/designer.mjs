@@ -6,6 +6,7 @@
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
+import { centre } from "./pointer.mjs";
 
 // The native binary, to compare the page's design with the command line's (optional).
 function nativeBinary() {
@@ -22,7 +23,6 @@ function cliDesign(bin, args) {
   }
 }
 
-const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
 
 async function typeInto(page, rect, text) {
   const [x, y] = centre(rect);

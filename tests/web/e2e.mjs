@@ -6,6 +6,7 @@ import { PNG } from "pngjs";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
+import { state, waitFor } from "./hooks.mjs";
 import { endurance } from "./endurance.mjs";
 import { designerCheck } from "./designer.mjs";
 import { sweepCheck } from "./sweep.mjs";
@@ -30,25 +31,6 @@ const modes = {
 let passed = 0, failed = 0;
 function check(cond, what) {
   if (cond) { passed++; console.log(`  ok: ${what}`); } else { failed++; console.log(`  FAILED: ${what}`); }
-}
-
-async function state(page) {
-  return page.evaluate(() => {
-    const b = window.wasmBindings;
-    if (!b || !b.mrarm_state) return null;
-    const s = b.mrarm_state();
-    return s ? JSON.parse(s) : null;
-  });
-}
-
-async function waitFor(page, pred, timeoutMs, what) {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await state(page);
-    if (s && pred(s)) return s;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}; last state ${JSON.stringify(s)?.slice(0, 300)}`);
-    await page.waitForTimeout(200);
-  }
 }
 
 function pixels(buf, pred, region) {
@@ -168,7 +150,11 @@ for (const [mode, flags] of Object.entries(modes)) {
     check(Math.abs(typing.params["arm.c1"] - 9000) < 1e-9, `typing does not apply (arm.c1 = ${typing.params["arm.c1"]} while typing 20000)`);
     await page.keyboard.press("Enter");
     const entered = await waitFor(page, (x) => Math.abs(x.params["arm.c1"] - 20000) < 1e-9, 10000, "arm.c1 = 20000 after Enter");
-    check(entered.metrics_note && entered.metrics_note.includes("arm.c1"), `Enter applies it and the metrics restart: ${entered.metrics_note}`);
+    // the metrics restart with a note naming the key; unless the 8 s drive ended or looped in
+    // the meantime, which starts them afresh without one
+    const looped = entered.t < typing.t;
+    const noted = entered.metrics_note && entered.metrics_note.includes("arm.c1");
+    check(noted || looped, `Enter applies it and the metrics restart: ${entered.metrics_note ?? (looped ? `the drive looped (t ${typing.t.toFixed(2)} -> ${entered.t.toFixed(2)} s) and started afresh` : "no note")}`);
     // a value outside the valid range: the range error in the page's words, the run goes on
     await page.mouse.click(fx, fy);
     await page.waitForTimeout(500);

@@ -8,23 +8,7 @@
 // time per drawn frame late against early, with a generous factor (no absolute threshold: the
 // figures are the machine's). Called from e2e.mjs: `await endurance(ctx, url, check)`.
 
-async function state(page) {
-  return page.evaluate(() => {
-    const b = window.wasmBindings;
-    const s = b && b.mrarm_state ? b.mrarm_state() : null;
-    return s ? JSON.parse(s) : null;
-  });
-}
-
-async function waitFor(page, pred, timeoutMs, what) {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await state(page);
-    if (s && pred(s)) return s;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}`);
-    await page.waitForTimeout(200);
-  }
-}
+import { state, waitFor } from "./hooks.mjs";
 
 /** Mean CPU time per frame [ms] between two readings of the hook. */
 function meanFrameMs(a, b) {

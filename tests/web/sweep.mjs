@@ -7,6 +7,7 @@
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
+import { centre } from "./pointer.mjs";
 import { PNG } from "pngjs";
 
 function nativeBinary() {
@@ -14,7 +15,6 @@ function nativeBinary() {
   return candidates.find((p) => p && fs.existsSync(p));
 }
 
-const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
 const GRID = ["terrain.height=0.02:0.06:5", "control.current1=0:2:5"];
 
 async function set(page, key, value) {

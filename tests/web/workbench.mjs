@@ -10,29 +10,12 @@ import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
+import { centre } from "./pointer.mjs";
+import { state, waitFor } from "./hooks.mjs";
 
 function nativeBinary() {
   const candidates = [process.env.MRARM_BIN, process.env.CARGO_TARGET_DIR && path.join(process.env.CARGO_TARGET_DIR, "release", "mrarm"), "target/release/mrarm"];
   return candidates.find((p) => p && fs.existsSync(p));
-}
-
-async function state(page) {
-  return page.evaluate(() => {
-    const b = window.wasmBindings;
-    if (!b || !b.mrarm_state) return null;
-    const s = b.mrarm_state();
-    return s ? JSON.parse(s) : null;
-  });
-}
-
-async function waitFor(page, pred, timeoutMs, what) {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await state(page);
-    if (s && pred(s)) return s;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}; last state ${JSON.stringify(s)?.slice(0, 300)}`);
-    await page.waitForTimeout(200);
-  }
 }
 
 async function open(ctx, url, errors) {
@@ -44,7 +27,6 @@ async function open(ctx, url, errors) {
   return { page, s };
 }
 
-const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
 
 async function clickWidget(page, s, key) {
   const r = s.widgets[key];
