@@ -110,15 +110,16 @@ impl Bingham {
 
     /// Off-state viscous coefficient `12 eta A_p^2 Lg / (w h^3)` [N s/m] at viscosity `eta` [Pa s].
     pub fn viscous_coefficient(&self, eta: f64) -> f64 {
-        12.0 * eta * self.area() * self.area() * self.pole_length
-            / (self.width() * self.gap.powi(3))
+        // the geometry's quotient first: no division waits for the viscosity
+        eta * (12.0 * self.area() * self.area() * self.pole_length
+            / (self.width() * self.gap.powi(3)))
     }
 
     /// Yang's coefficient `c` [-] for flow `q` [m^3/s], viscosity `eta` [Pa s], yield stress `tau` [Pa].
     pub fn yang_coefficient(&self, q: f64, eta: f64, tau: f64) -> f64 {
         let viscous = 12.0 * q.abs() * eta;
         let plastic = 0.8 * self.width() * self.gap * self.gap * tau;
-        if viscous + plastic <= 0.0 {
+        if viscous == 0.0 || viscous + plastic <= 0.0 {
             return 2.07;
         }
         2.07 + viscous / (viscous + plastic)
@@ -130,7 +131,8 @@ impl Bingham {
             return 0.0;
         }
         let q = self.area() * v;
-        self.area() * self.yang_coefficient(q, eta, tau) * tau * self.pole_length / self.gap
+        // the geometry's quotient first: no division waits for the flow
+        self.yang_coefficient(q, eta, tau) * tau * (self.area() * self.pole_length / self.gap)
     }
 
     /// Damper force `R` [N] (> 0 resists extension) at rod speed `v` [m/s], coil current `i` [A]
@@ -157,6 +159,7 @@ impl Bingham {
     }
 
     /// [`Bingham::elastic_force`] at the yield stress `tau` [Pa] the current gives.
+    #[inline(always)]
     pub fn elastic_force_at(&self, v: f64, e: f64, tau: f64, eta: f64) -> ElasticForce {
         let hold = self.yield_force(0.0, eta, tau) + self.seal_friction;
         let flow = (self.yield_force(v, eta, tau) - self.yield_force(0.0, eta, tau)) * v.signum();

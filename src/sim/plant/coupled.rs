@@ -90,52 +90,52 @@ pub fn coupled_accelerations(
 }
 
 /// Solves `m x = r` for the symmetric positive-definite 4x4 mass matrix `m`, of which only the
-/// lower triangle is read, by its factorisation `m = L D L^T` (unit lower `L`, diagonal `D`)
-/// written out for the fixed size: no allocation, no square roots and only the four pivots'
-/// reciprocals as divisions, which lie on the critical path of one evaluation. No pivoting: the
-/// mass matrix of point masses on a rigid hull is positive definite. Should rounding ever make a
-/// pivot non-positive, nalgebra's LU of the full matrix takes over.
+/// lower triangle is read, by blocks: with the hull block `A` (rows and columns `z`, `theta`), the
+/// arm block `C` (`q1`, `q2`) and their coupling `B` (rows `q`, columns `z`, `theta`), the Schur
+/// complement `S = C - B A^-1 B^T` gives `x_arm = S^-1 (r_arm - B A^-1 r_hull)` and
+/// `x_hull = A^-1 (r_hull - B^T x_arm)`, each 2x2 inverse by its determinant. No allocation, no
+/// square roots and two reciprocals, one after the other, on the critical path of an evaluation
+/// (a factorisation of the whole matrix has four). No pivoting: the mass matrix of point masses
+/// on a rigid hull is positive definite. Should rounding ever make a block's pivot or determinant
+/// non-positive, nalgebra's LU of the full matrix takes over.
 fn solve4(m: &[[f64; 4]; 4], r: [f64; 4]) -> [f64; 4] {
-    let mut l = [[0.0; 4]; 4];
-    let mut d = [0.0; 4];
-    let mut inv = [0.0; 4];
-    for j in 0..4 {
-        // w[k] = L[j][k] d[k]
-        let mut w = [0.0; 4];
-        let mut dj = m[j][j];
-        for k in 0..j {
-            w[k] = l[j][k] * d[k];
-            dj -= l[j][k] * w[k];
-        }
-        if dj.is_nan() || dj <= 0.0 {
-            return solve4_lu(m, r);
-        }
-        d[j] = dj;
-        inv[j] = 1.0 / dj;
-        for i in j + 1..4 {
-            let mut v = m[i][j];
-            for k in 0..j {
-                v -= l[i][k] * w[k];
-            }
-            l[i][j] = v * inv[j];
-        }
+    let (a00, a10, a11) = (m[0][0], m[1][0], m[1][1]);
+    let det_a = a00 * a11 - a10 * a10;
+    if !(a00 > 0.0 && det_a > 0.0) {
+        return solve4_lu(m, r);
     }
-    // L y = r, then D z = y, then L^T x = z
-    let mut x = r;
-    for i in 0..4 {
-        for k in 0..i {
-            x[i] -= l[i][k] * x[k];
-        }
+    let inv_det_a = 1.0 / det_a;
+    // A^-1 = [[a11, -a10], [-a10, a00]] / det_a
+    let inv_a = |u: [f64; 2]| {
+        [
+            (a11 * u[0] - a10 * u[1]) * inv_det_a,
+            (a00 * u[1] - a10 * u[0]) * inv_det_a,
+        ]
+    };
+    let b = [[m[2][0], m[2][1]], [m[3][0], m[3][1]]];
+    // W = A^-1 B^T, column k for row k of B
+    let w = [inv_a(b[0]), inv_a(b[1])];
+    let s00 = m[2][2] - (b[0][0] * w[0][0] + b[0][1] * w[0][1]);
+    let s10 = m[3][2] - (b[1][0] * w[0][0] + b[1][1] * w[0][1]);
+    let s11 = m[3][3] - (b[1][0] * w[1][0] + b[1][1] * w[1][1]);
+    let det_s = s00 * s11 - s10 * s10;
+    if !(s00 > 0.0 && det_s > 0.0) {
+        return solve4_lu(m, r);
     }
-    for i in 0..4 {
-        x[i] *= inv[i];
-    }
-    for i in (0..4).rev() {
-        for k in i + 1..4 {
-            x[i] -= l[k][i] * x[k];
-        }
-    }
-    x
+    let y = inv_a([r[0], r[1]]);
+    let g = [
+        r[2] - (b[0][0] * y[0] + b[0][1] * y[1]),
+        r[3] - (b[1][0] * y[0] + b[1][1] * y[1]),
+    ];
+    let inv_det_s = 1.0 / det_s;
+    let x2 = (s11 * g[0] - s10 * g[1]) * inv_det_s;
+    let x3 = (s00 * g[1] - s10 * g[0]) * inv_det_s;
+    [
+        y[0] - (w[0][0] * x2 + w[1][0] * x3),
+        y[1] - (w[0][1] * x2 + w[1][1] * x3),
+        x2,
+        x3,
+    ]
 }
 
 /// The fallback of [`solve4`]: nalgebra's LU of the symmetric matrix given by its lower
@@ -153,7 +153,7 @@ fn solve4_lu(m: &[[f64; 4]; 4], r: [f64; 4]) -> [f64; 4] {
 mod tests {
     use super::*;
 
-    /// The written-out `L D L^T` solve agrees with nalgebra's LU on a well-conditioned SPD
+    /// The block solve agrees with nalgebra's LU on a well-conditioned SPD
     /// matrix of the mass matrix's scale, and the LU fallback takes an indefinite one.
     #[test]
     fn solve4_matches_nalgebra() {
@@ -179,7 +179,7 @@ mod tests {
                 "{i}"
             );
         }
-        // indefinite: the factorisation stops at a negative pivot, LU solves it
+        // indefinite: the Schur complement's determinant is negative, LU solves it
         let mut ind = full;
         ind[3][3] = -5.0;
         let want = Matrix4::from_fn(|i, j| ind[i][j])

@@ -120,9 +120,10 @@ impl TrackPad {
 
     /// Contact height [m] and slope `dz/dx` [-] of a station centred above world `x` [m]: the
     /// table's cubic Hermite interpolant and its derivative.
+    #[inline(always)]
     pub fn at(&self, road: &Road, x: f64) -> (f64, f64) {
         if self.length <= 0.0 {
-            return road.envelope(x, self.radius);
+            return self.rigid(road, x);
         }
         let s = (x - self.x_lo) * self.inv_dx;
         let last = self.nodes.len() - 1;
@@ -149,6 +150,13 @@ impl TrackPad {
             + (-6.0 * f2 + 6.0 * f) * z1
             + (3.0 * f2 - 2.0 * f) * m1;
         (z, dz * self.inv_dx)
+    }
+
+    /// The rigid wheel's envelope, out of line: the table's evaluation is inlined into the
+    /// right-hand side's loop over the stations.
+    #[inline(never)]
+    fn rigid(&self, road: &Road, x: f64) -> (f64, f64) {
+        road.envelope(x, self.radius)
     }
 }
 
