@@ -33,6 +33,22 @@ async function typeInto(page, rect, text) {
   await page.keyboard.press("Enter");
 }
 
+// Types a force target and waits for the designer to hold it. On a software GPU at a few frames
+// per second a click now and then does not reach the field before the keys do; then the field is
+// typed into once more, and the test says so and what the field held.
+async function typeTarget(page, { state, waitFor }, rect, value) {
+  for (let attempt = 1; ; attempt++) {
+    await typeInto(page, rect, String(value));
+    try {
+      return await waitFor(page, (x) => x.designer.inputs.on_force === value, 8000, `the on-force target ${value} N`);
+    } catch (e) {
+      if (attempt >= 2) throw e;
+      const held = (await state(page))?.designer?.inputs?.on_force;
+      console.log(`  (the on-force field held ${held} N after typing ${value}: typed again)`);
+    }
+  }
+}
+
 export async function designerCheck({ ctx, openPage, state, waitFor, check, shots, mode }) {
   const errors = [];
   const { page, s } = await openPage(ctx, "", errors);
@@ -60,7 +76,7 @@ export async function designerCheck({ ctx, openPage, state, waitFor, check, shot
     await page.screenshot({ path: path.join(shots, `designer-${mode}.png`) });
 
     // a larger force at full current, typed into its field: a larger damper
-    await typeInto(page, open.widgets["design.on_force"], "300");
+    await typeTarget(page, { state, waitFor }, open.widgets["design.on_force"], 300);
     const bigger = await waitFor(page, (x) => x.designer.inputs.on_force === 300 && x.designer.design, 20000, "the design for 300 N");
     await page.waitForTimeout(300);
     await page.screenshot({ path: path.join(shots, `designer-300N-${mode}.png`) });
@@ -79,7 +95,7 @@ export async function designerCheck({ ctx, openPage, state, waitFor, check, shot
     check(applied.designer.applied === "applied to damper 1: the run restarted with it" && applied.messages.length === 0,
       `the apply button fits the designed damper to damper 1 ("${applied.designer.applied}")`);
     // beyond what fits: the binding constraint, by how much
-    await typeInto(page, bigger.widgets["design.on_force"], "1500");
+    await typeTarget(page, { state, waitFor }, bigger.widgets["design.on_force"], 1500);
     const none = await waitFor(page, (x) => x.designer.inputs.on_force === 1500 && (x.designer.infeasible || x.designer.design), 20000, "the verdict for 1500 N");
     check(none.designer.infeasible && none.designer.design === null && /binds, .* needed against .* allowed/.test(none.designer.infeasible.message),
       `infeasible targets name the binding constraint: "${none.designer.infeasible?.message}"`);
