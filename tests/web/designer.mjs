@@ -33,18 +33,21 @@ async function typeInto(page, rect, text) {
   await page.keyboard.press("Enter");
 }
 
-// Types a force target and waits for the designer to hold it. On a software GPU at a few frames
-// per second a click now and then does not reach the field before the keys do; then the field is
-// typed into once more, and the test says so and what the field held.
-async function typeTarget(page, { state, waitFor }, rect, value) {
+// Types a force target into its field and waits for the designer to hold it. The field's place
+// is read afresh from the app's last frame before each try. Should the field not take the value,
+// it is typed into once more, and the test says so: what the field held, where it clicked and
+// where the field is now (with a screenshot).
+async function typeTarget(page, { state, waitFor }, shot, value) {
   for (let attempt = 1; ; attempt++) {
+    const rect = (await state(page)).widgets["design.on_force"];
     await typeInto(page, rect, String(value));
     try {
       return await waitFor(page, (x) => x.designer.inputs.on_force === value, 8000, `the on-force target ${value} N`);
     } catch (e) {
+      const now = await state(page);
+      console.log(`  (the on-force field held ${now?.designer?.inputs?.on_force} N after typing ${value} at [${rect.map((v) => v.toFixed(0))}]; the field is at [${now?.widgets?.["design.on_force"]?.map((v) => v.toFixed(0))}]; screenshot ${shot})`);
+      await page.screenshot({ path: shot });
       if (attempt >= 2) throw e;
-      const held = (await state(page))?.designer?.inputs?.on_force;
-      console.log(`  (the on-force field held ${held} N after typing ${value}: typed again)`);
     }
   }
 }
@@ -76,7 +79,7 @@ export async function designerCheck({ ctx, openPage, state, waitFor, check, shot
     await page.screenshot({ path: path.join(shots, `designer-${mode}.png`) });
 
     // a larger force at full current, typed into its field: a larger damper
-    await typeTarget(page, { state, waitFor }, open.widgets["design.on_force"], 300);
+    await typeTarget(page, { state, waitFor }, path.join(shots, `designer-typing-${mode}.png`), 300);
     const bigger = await waitFor(page, (x) => x.designer.inputs.on_force === 300 && x.designer.design, 20000, "the design for 300 N");
     await page.waitForTimeout(300);
     await page.screenshot({ path: path.join(shots, `designer-300N-${mode}.png`) });
@@ -95,7 +98,7 @@ export async function designerCheck({ ctx, openPage, state, waitFor, check, shot
     check(applied.designer.applied === "applied to damper 1: the run restarted with it" && applied.messages.length === 0,
       `the apply button fits the designed damper to damper 1 ("${applied.designer.applied}")`);
     // beyond what fits: the binding constraint, by how much
-    await typeTarget(page, { state, waitFor }, bigger.widgets["design.on_force"], 1500);
+    await typeTarget(page, { state, waitFor }, path.join(shots, `designer-typing-${mode}.png`), 1500);
     const none = await waitFor(page, (x) => x.designer.inputs.on_force === 1500 && (x.designer.infeasible || x.designer.design), 20000, "the verdict for 1500 N");
     check(none.designer.infeasible && none.designer.design === null && /binds, .* needed against .* allowed/.test(none.designer.infeasible.message),
       `infeasible targets name the binding constraint: "${none.designer.infeasible?.message}"`);

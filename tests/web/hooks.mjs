@@ -16,7 +16,15 @@ export async function waitFor(page, pred, timeoutMs, what) {
   for (;;) {
     const s = await state(page);
     if (s && pred(s)) return s;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}; last state ${JSON.stringify(s)?.slice(0, 300)}`);
+    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}; last state ${brief(s)}`);
     await page.waitForTimeout(200);
   }
+}
+
+// The state for a failure message, without the bulky parts (the widgets' rectangles, the
+// analysis views, every parameter), which would push the part that failed out of view.
+function brief(s) {
+  if (!s) return String(s);
+  const rest = Object.fromEntries(Object.entries(s).filter(([k]) => !["widgets", "analysis", "params"].includes(k)));
+  return JSON.stringify(rest).slice(0, 1200);
 }
