@@ -351,20 +351,27 @@ fn outputs_write_through_links_and_devices() {
     let link = tmp("summary-link.json");
     let _ = std::fs::remove_file(&link);
     std::os::unix::fs::symlink(&real, &link).unwrap();
-    let out = mrarm(&[
-        "simulate",
-        "default",
-        "--set",
-        "sim.duration=0.5",
-        "--summary",
+    // a short run writing its summary and its CSV to the given paths, which must succeed
+    let short_run = |summary: &str, csv: &str| {
+        let out = mrarm(&[
+            "simulate",
+            "default",
+            "--set",
+            "sim.duration=0.5",
+            "--summary",
+            summary,
+            "--out",
+            csv,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    short_run(
         link.to_str().unwrap(),
-        "--out",
         link.with_extension("csv").to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
     );
     let meta = std::fs::symlink_metadata(&link).unwrap();
     assert!(meta.file_type().is_symlink(), "the link was replaced");
@@ -375,21 +382,7 @@ fn outputs_write_through_links_and_devices() {
     use std::os::unix::fs::FileTypeExt;
     let null = Path::new("/dev/null");
     if std::fs::metadata(null).is_ok_and(|m| m.file_type().is_char_device()) {
-        let out = mrarm(&[
-            "simulate",
-            "default",
-            "--set",
-            "sim.duration=0.5",
-            "--summary",
-            "/dev/null",
-            "--out",
-            "/dev/null",
-        ]);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        short_run("/dev/null", "/dev/null");
         let m = std::fs::metadata(null).unwrap();
         assert!(m.file_type().is_char_device(), "/dev/null was replaced");
         assert!(!Path::new("/dev/null.tmp").exists());
