@@ -42,6 +42,7 @@ pub mod sweep_threads;
 #[cfg(target_arch = "wasm32")]
 pub mod sweep_workers;
 pub mod traces;
+pub mod visuals;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
@@ -120,7 +121,7 @@ impl MrArmApp {
             }
             None => (false, "none".to_string()),
         };
-        cc.egui_ctx.set_visuals(egui::Visuals::dark());
+        visuals::install(&cc.egui_ctx);
         fonts::install(&cc.egui_ctx);
         let mut app = MrArmApp {
             live: LiveSim::default_preset(),
@@ -239,6 +240,10 @@ impl MrArmApp {
 }
 
 impl eframe::App for MrArmApp {
+    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+        visuals::clear_color()
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         // the previous frame's whole CPU time (ui, tessellation and painting), as eframe measures it
         if let Some(cpu) = frame.info().cpu_usage {

@@ -18,9 +18,10 @@ struct Instance {
 struct VsOut {
     @builtin(position) pos: vec4<f32>,
     @location(0) world: vec2<f32>,
-    @location(1) p: vec4<f32>,
-    @location(2) q: vec4<f32>,
-    @location(3) color: vec4<f32>,
+    // the same for the whole quad: not interpolated
+    @location(1) @interpolate(flat) p: vec4<f32>,
+    @location(2) @interpolate(flat) q: vec4<f32>,  // kind, radius or half-width, a box's cos and sin
+    @location(3) @interpolate(flat) color: vec4<f32>,
 };
 
 @vertex
@@ -29,29 +30,37 @@ fn vs_main(@builtin(vertex_index) vi: u32, inst: Instance) -> VsOut {
         vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
         vec2<f32>(-1.0, -1.0), vec2<f32>(1.0, 1.0), vec2<f32>(-1.0, 1.0));
     let k = corners[vi];
+    // each shape's quad hugs it, turned with it (a box's, a segment's), so that no pixel outside
+    // a shape and its antialiasing margin of two pixels runs the fragment shader
     let pad = 2.0 / cam.px_per_m;
-    var lo: vec2<f32>;
-    var hi: vec2<f32>;
+    var centre: vec2<f32>;
+    var axis = vec2<f32>(1.0, 0.0);
+    var half: vec2<f32>;
     let kind = inst.q.x;
     if (kind < 0.5) {
-        let r = inst.q.y + pad;
-        lo = inst.p.xy - vec2<f32>(r, r);
-        hi = inst.p.xy + vec2<f32>(r, r);
+        centre = inst.p.xy;
+        half = vec2<f32>(inst.q.y + pad, inst.q.y + pad);
     } else if (kind < 1.5) {
-        let r = inst.q.y + pad;
-        lo = min(inst.p.xy, inst.p.zw) - vec2<f32>(r, r);
-        hi = max(inst.p.xy, inst.p.zw) + vec2<f32>(r, r);
+        let ba = inst.p.zw - inst.p.xy;
+        let len = length(ba);
+        if (len > 1e-9) {
+            axis = ba / len;
+        }
+        centre = 0.5 * (inst.p.xy + inst.p.zw);
+        half = vec2<f32>(0.5 * len + inst.q.y + pad, inst.q.y + pad);
     } else {
-        let r = length(inst.p.zw) + pad;
-        lo = inst.p.xy - vec2<f32>(r, r);
-        hi = inst.p.xy + vec2<f32>(r, r);
+        centre = inst.p.xy;
+        axis = vec2<f32>(cos(inst.q.z), sin(inst.q.z));
+        half = inst.p.zw + vec2<f32>(pad, pad);
     }
-    let world = mix(lo, hi, k * 0.5 + vec2<f32>(0.5, 0.5));
+    let normal = vec2<f32>(-axis.y, axis.x);
+    let world = centre + axis * (k.x * half.x) + normal * (k.y * half.y);
     var out: VsOut;
     out.pos = vec4<f32>((world - cam.center) * cam.to_clip, 0.0, 1.0);
     out.world = world;
     out.p = inst.p;
-    out.q = inst.q;
+    // a box's turn as its cosine and sine, taken once here rather than in every fragment
+    out.q = vec4<f32>(inst.q.x, inst.q.y, axis.x, axis.y);
     out.color = inst.color;
     return out;
 }
@@ -69,8 +78,8 @@ fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
         let h = clamp(dot(pa, ba) / max(dot(ba, ba), 1e-12), 0.0, 1.0);
         d = length(pa - ba * h) - in.q.y;
     } else {
-        let c = cos(in.q.z);
-        let s = sin(in.q.z);
+        let c = in.q.z;
+        let s = in.q.w;
         let rel = in.world - in.p.xy;
         let local = vec2<f32>(c * rel.x + s * rel.y, -s * rel.x + c * rel.y);
         let e = abs(local) - in.p.zw;
