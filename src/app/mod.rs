@@ -348,8 +348,11 @@ impl eframe::App for MrArmApp {
             ui.ctx().request_repaint();
         }
         #[cfg(target_arch = "wasm32")]
-        if self.frames == 0 {
-            self.first_frame_ms = web::since_navigation_ms();
+        match self.frames {
+            0 => self.first_frame_ms = web::since_navigation_ms(),
+            // the first frame was painted before this one's ui
+            1 => web::first_frame_shown(),
+            _ => {}
         }
         self.frames += 1;
         #[cfg(not(target_arch = "wasm32"))]

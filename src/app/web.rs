@@ -32,6 +32,20 @@ pub fn since_navigation_ms() -> Option<f64> {
     Some(web_sys::window()?.performance()?.now())
 }
 
+/// Tells the page that the first frame is on the screen: it calls the page's
+/// `window.mrarmFirstFrame()`, if there is one (web/index.html registers the service worker then,
+/// so that filling the offline cache does not compete with the start).
+pub fn first_frame_shown() {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    if let Ok(f) = js_sys::Reflect::get(&window, &JsValue::from_str("mrarmFirstFrame")) {
+        if let Some(f) = f.dyn_ref::<js_sys::Function>() {
+            let _ = f.call0(&window);
+        }
+    }
+}
+
 /// Shows `text` in the page's message box (and hides the loading indicator).
 pub fn show_message(text: &str) {
     if let Some(doc) = document() {
