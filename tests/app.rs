@@ -318,6 +318,32 @@ fn a_bad_url_key_is_reported_and_skipped_while_the_good_ones_apply() {
     assert!(!text.contains("--set") && !text.contains("f64"), "{text}");
 }
 
+/// A link's keys apply together: a current above the default limit with the limit that allows
+/// it, the limit second, which one key at a time would refuse.
+#[test]
+fn url_keys_that_are_valid_only_together_apply_together() {
+    let mut h = harness(&[
+        "control.current1=3",
+        "control.i_max=4",
+        "terrain.height=0.05",
+    ]);
+    h.run_steps(2);
+    let s = &h.state().live.scenario;
+    assert_eq!(s.control.current1, 3.0);
+    assert_eq!(s.control.i_max, 4.0);
+    assert_eq!(s.terrain.height, 0.05);
+    assert!(messages(&h).is_empty(), "{}", messages(&h));
+    // alone, the current is refused with the limit it exceeds
+    let mut h = harness(&["control.current1=3"]);
+    h.run_steps(2);
+    assert_eq!(h.state().live.scenario.control.current1, 1.0);
+    assert!(
+        messages(&h).contains("control.current1=3"),
+        "{}",
+        messages(&h)
+    );
+}
+
 #[test]
 fn current1_from_the_url_shows_both_currents_and_one_current_sets_both() {
     let mut h = harness(&["control.current1=2"]);

@@ -157,9 +157,20 @@ impl MrArmApp {
         app
     }
 
-    /// Applies `key=value` overrides one at a time; each refused one becomes a message naming it
-    /// (`source` says where it came from), and the others apply.
+    /// Applies `key=value` overrides: all at once when together they make a valid setup (one
+    /// model built instead of one per key), else one at a time, so that each refused one becomes
+    /// a message naming it (`source` says where it came from) and the others apply.
     pub fn apply_overrides(&mut self, overrides: &[String], source: &str) {
+        if overrides.len() > 1 {
+            if let Ok(s) = self.live.scenario.with_overrides(overrides) {
+                if self.live.apply(s).is_ok() {
+                    for o in overrides {
+                        self.live.messages.forget(override_key(o));
+                    }
+                    return;
+                }
+            }
+        }
         for o in overrides {
             let result = self
                 .live
@@ -167,10 +178,7 @@ impl MrArmApp {
                 .with_overrides(std::slice::from_ref(o))
                 .and_then(|s| self.live.apply(s));
             match result {
-                Ok(()) => {
-                    let key = o.split_once('=').map(|(k, _)| k.trim());
-                    self.live.messages.forget(key);
-                }
+                Ok(()) => self.live.messages.forget(override_key(o)),
                 Err(e) => self
                     .live
                     .messages
@@ -181,7 +189,8 @@ impl MrArmApp {
 
     /// Applies decoded URL query pairs: the core checks each against the registry and the
     /// scenario's rules ([`crate::sim::scenario::query::apply_query`]); each refused pair becomes
-    /// a message, the accepted ones apply one by one as typed values do.
+    /// a message, the accepted ones apply together (or one by one, see
+    /// [`MrArmApp::apply_overrides`]).
     pub fn apply_query(&mut self, pairs: &[(String, String)]) {
         let source = "URL parameter";
         let q = crate::sim::scenario::query::apply_query(&self.live.scenario, pairs);
@@ -237,6 +246,11 @@ impl MrArmApp {
             });
         ui.add_space(4.0);
     }
+}
+
+/// The key of a `key=value` override.
+fn override_key(o: &str) -> Option<&str> {
+    o.split_once('=').map(|(k, _)| k.trim())
 }
 
 impl eframe::App for MrArmApp {
