@@ -246,6 +246,12 @@ pub fn state(app: &MrArmApp) -> serde_json::Value {
             "settling_C": r.summary.settling_time_c,
         })
     });
+    // where the keyboard goes: the rectangle of the widget with the focus (a test types only
+    // once the field it clicked has it)
+    let focus = app.egui_ctx.as_ref().and_then(|ctx| {
+        let id = ctx.memory(|m| m.focused())?;
+        Some(rect(&ctx.read_response(id)?.rect))
+    });
     let sl = &app.scene_layout;
     let mut v = serde_json::json!({
         "t": s.t,
@@ -289,6 +295,7 @@ pub fn state(app: &MrArmApp) -> serde_json::Value {
             "plots_maximised": app.layout.plots_maximised,
         },
         "widgets": widgets,
+        "focus": focus,
         "designer": app.designer.hook_state(),
         "compare": app.compare.hook_state(),
         "lessons": app.lessons.hook_state(),

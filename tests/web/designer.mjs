@@ -6,7 +6,7 @@
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
-import { centre } from "./pointer.mjs";
+import { centre, press } from "./pointer.mjs";
 
 // The native binary, to compare the page's design with the command line's (optional).
 function nativeBinary() {
@@ -24,10 +24,15 @@ function cliDesign(bin, args) {
 }
 
 
-async function typeInto(page, rect, text) {
+// Clicks the field as a user does (tests/web/pointer.mjs), waits until the keyboard goes to it
+// (the app's focus rectangle holds the field's centre: at a few software-rendered frames a
+// second, keys sent before the frame that opened the field for editing would be lost), then
+// selects what it holds and types the value.
+async function typeInto(page, waitFor, rect, text) {
   const [x, y] = centre(rect);
-  await page.mouse.click(x, y);
-  await page.waitForTimeout(400);
+  await press(page, rect);
+  const inside = (f) => f && x >= f[0] && x <= f[0] + f[2] && y >= f[1] && y <= f[1] + f[3];
+  await waitFor(page, (s) => inside(s.focus), 5000, `the keyboard focus on the field at [${rect.map((v) => v.toFixed(0))}]`);
   await page.keyboard.press("Control+A");
   await page.keyboard.type(text, { delay: 60 });
   await page.keyboard.press("Enter");
@@ -36,16 +41,16 @@ async function typeInto(page, rect, text) {
 // Types a force target into its field and waits for the designer to hold it. The field's place
 // is read afresh from the app's last frame before each try. Should the field not take the value,
 // it is typed into once more, and the test says so: what the field held, where it clicked and
-// where the field is now (with a screenshot).
+// where the field and the focus are now (with a screenshot).
 async function typeTarget(page, { state, waitFor }, shot, value) {
   for (let attempt = 1; ; attempt++) {
     const rect = (await state(page)).widgets["design.on_force"];
-    await typeInto(page, rect, String(value));
     try {
+      await typeInto(page, waitFor, rect, String(value));
       return await waitFor(page, (x) => x.designer.inputs.on_force === value, 8000, `the on-force target ${value} N`);
     } catch (e) {
       const now = await state(page);
-      console.log(`  (the on-force field held ${now?.designer?.inputs?.on_force} N after typing ${value} at [${rect.map((v) => v.toFixed(0))}]; the field is at [${now?.widgets?.["design.on_force"]?.map((v) => v.toFixed(0))}]; screenshot ${shot})`);
+      console.log(`  (the on-force field held ${now?.designer?.inputs?.on_force} N after typing ${value} at [${rect.map((v) => v.toFixed(0))}]; the field is at [${now?.widgets?.["design.on_force"]?.map((v) => v.toFixed(0))}], the focus at [${now?.focus?.map((v) => v.toFixed(0)) ?? "none"}]; screenshot ${shot})`);
       await page.screenshot({ path: shot });
       if (attempt >= 2) throw e;
     }
