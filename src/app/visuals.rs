@@ -3,7 +3,7 @@
 //!
 //! Every panel filling its own rectangle paints the whole window once more each frame. On a
 //! GPU that is nothing; in a software renderer (SwiftShader, llvmpipe: a browser without GPU
-//! acceleration) it is a third of the frame (docs/app.md, "Frame and first frame"). So the panels
+//! acceleration) it was 40 % of the frame (docs/app.md, "Frame and first frame"). So the panels
 //! are transparent and the clear colour is their colour: the same picture.
 
 use eframe::egui::{self, Color32};
