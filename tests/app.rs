@@ -473,7 +473,19 @@ fn controls_match_the_model_that_runs() {
         .is_none());
 }
 
-/// The scene keeps its room and shows the whole robot, gripper C included.
+/// Pixels in `region` (points) whose colour is within 3 of `rgb`.
+fn colour_pixels(rgba: &[u8], width: u32, region: egui::Rect, ppp: f32, rgb: [u8; 3]) -> usize {
+    rgba.chunks_exact(4)
+        .enumerate()
+        .filter(|(i, p)| {
+            let (x, y) = (*i as u32 % width, *i as u32 / width);
+            region.contains(egui::pos2(x as f32 / ppp, y as f32 / ppp))
+                && (0..3).all(|k| (p[k] as i32 - rgb[k] as i32).abs() <= 3)
+        })
+        .count()
+}
+
+/// The scene keeps its room and shows the whole robot, gripper C included, over the sky.
 fn assert_scene_shows_the_robot(h: &mut Harness<'_, MrArmApp>, ppp: f32, what: &str) {
     h.run_steps(10);
     let app = h.state();
@@ -502,6 +514,22 @@ fn assert_scene_shows_the_robot(h: &mut Harness<'_, MrArmApp>, ppp: f32, what: &
     assert!(
         hull > 800 && arm > 200,
         "{what}: hull {hull}, arm {arm} pixels"
+    );
+    // the sky is the scene's first shape: it fills the view above the ground, corners included
+    let sky = mrarm::app::scene::SKY_RGB;
+    let scene_px = (scene.area() * ppp * ppp) as usize;
+    let sky_px = colour_pixels(img.as_raw(), img.width(), scene, ppp, sky);
+    assert!(
+        sky_px * 4 > scene_px,
+        "{what}: {sky_px} sky pixels of {scene_px}"
+    );
+    let corner = egui::Rect::from_min_size(
+        scene.left_top() + egui::vec2(1.0, 1.0),
+        egui::vec2(4.0, 4.0),
+    );
+    assert!(
+        colour_pixels(img.as_raw(), img.width(), corner, ppp, sky) > 0,
+        "{what}: the sky reaches the scene's corner"
     );
 }
 

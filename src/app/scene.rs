@@ -76,6 +76,8 @@ pub struct Scene {
     pub focus: [f64; 2],
 }
 
+/// The sky behind the scene, as 8-bit sRGB (the egui painter's fallback paints it too).
+pub const SKY_RGB: [u8; 3] = [150, 180, 205];
 const GROUND: [f32; 4] = [0.36, 0.30, 0.24, 1.0];
 const SURFACE: [f32; 4] = [0.20, 0.16, 0.12, 1.0];
 const HULL: [f32; 4] = [0.30, 0.40, 0.28, 1.0];
@@ -88,6 +90,20 @@ const JOINT: [f32; 4] = [0.15, 0.15, 0.18, 1.0];
 const MASS: [f32; 4] = [0.80, 0.22, 0.20, 1.0];
 const GHOST: [f32; 4] = [0.9, 0.9, 0.95, 0.28];
 const ROD: [f32; 4] = [0.85, 0.86, 0.88, 1.0];
+
+/// The sky as the scene's first shape: a box over the view centred at `center` with half
+/// extents `half` [m] and a metre beyond them. Drawn by the scene's pipeline rather than as an
+/// egui rectangle under it: in a software renderer the untextured shape costs less per pixel than
+/// egui's textured fill (docs/app.md, "Frame and first frame").
+pub fn sky(center: [f64; 2], half: [f64; 2]) -> Prim {
+    let [r, g, b] = SKY_RGB.map(|c| c as f32 / 255.0);
+    Prim::Box {
+        c: [center[0] as f32, center[1] as f32],
+        h: [half[0] as f32 + 1.0, half[1] as f32 + 1.0],
+        angle: 0.0,
+        color: [r, g, b, 1.0],
+    }
+}
 
 fn v(p: DVec2) -> [f32; 2] {
     [p.x as f32, p.y as f32]

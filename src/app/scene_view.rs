@@ -157,9 +157,10 @@ impl MrArmApp {
             }
         }
         let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 0.0, egui::Color32::from_rgb(150, 180, 205));
         let ppp = ui.ctx().pixels_per_point();
         if self.wgpu_ready {
+            let half = [rect.width(), rect.height()].map(|x| (x / zoom * 0.5) as f64);
+            sc.prims.insert(0, scene::sky(center, half));
             let cam = render::Camera::new(
                 [center[0] as f32, center[1] as f32],
                 zoom * ppp,
@@ -174,6 +175,8 @@ impl MrArmApp {
                 },
             ));
         } else {
+            let [r, g, b] = scene::SKY_RGB;
+            painter.rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
             painter.text(
                 rect.center(),
                 egui::Align2::CENTER_CENTER,

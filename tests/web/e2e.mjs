@@ -136,6 +136,9 @@ for (const [mode, flags] of Object.entries(modes)) {
     const lines = pixels(shot, (r, g, b) => Math.max(r, g, b) - Math.min(r, g, b) > 80, plots);
     check(hull > 1500 && arm > 300, `the robot is drawn (hull ${hull}, arm ${arm} pixels)`);
     check(sky > 20000 && frameBg > 40000 && lines > 200, `the scene and the plots are drawn (sky ${sky}, plot frames ${frameBg}, plot lines ${lines} pixels)`);
+    // the panels are transparent over the frame's clear, which paints their grey (src/app/visuals.rs)
+    const panel = pixels(shot, (r, g, b) => r === 27 && g === 27 && b === 27, [0, 300, 300, 790]);
+    check(panel > 0.5 * 300 * 490, `the controls panel shows the panels' grey (${panel} pixels)`);
     check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ").slice(0, 500) : ""}`);
 
     // a typed value commits on Enter, not on each keystroke
