@@ -25,18 +25,28 @@ fn harness(overrides: &[&str]) -> Harness<'static, MrArmApp> {
     harness_sized(overrides, egui::vec2(1400.0, 900.0), 1.0)
 }
 
+/// The RGBA pixels of the rendered image's bytes `rgba` (`width` pixels wide) that lie in
+/// `region` (points, at `ppp` pixels per point).
+fn region_pixels(
+    rgba: &[u8],
+    width: u32,
+    region: egui::Rect,
+    ppp: f32,
+) -> impl Iterator<Item = &[u8]> + '_ {
+    rgba.chunks_exact(4).enumerate().filter_map(move |(i, p)| {
+        let (x, y) = (i as u32 % width, i as u32 / width);
+        region
+            .contains(egui::pos2(x as f32 / ppp, y as f32 / ppp))
+            .then_some(p)
+    })
+}
+
 /// Pixel counts of the hull's green, the arm's orange and the wheels' and track's black.
 /// `rgba` is the rendered image's bytes, `width` its width in pixels.
 fn robot_pixels(rgba: &[u8], width: u32, region: egui::Rect, ppp: f32) -> (usize, usize, usize) {
     let (mut hull, mut arm, mut dark) = (0, 0, 0);
-    for (i, p) in rgba.chunks_exact(4).enumerate() {
-        let (x, y) = (i as u32 % width, i as u32 / width);
-        let at = egui::pos2(x as f32 / ppp, y as f32 / ppp);
-        if !region.contains(at) {
-            continue;
-        }
-        let (r, g, b) = (p[0], p[1], p[2]);
-        let (r, g, b) = (r as i32, g as i32, b as i32);
+    for p in region_pixels(rgba, width, region, ppp) {
+        let (r, g, b) = (p[0] as i32, p[1] as i32, p[2] as i32);
         if (r - 77).abs() < 20 && (g - 102).abs() < 20 && (b - 71).abs() < 20 {
             hull += 1;
         }
@@ -48,6 +58,13 @@ fn robot_pixels(rgba: &[u8], width: u32, region: egui::Rect, ppp: f32) -> (usize
         }
     }
     (hull, arm, dark)
+}
+
+/// Pixels in `region` (points) whose colour is within 3 of `rgb`.
+fn colour_pixels(rgba: &[u8], width: u32, region: egui::Rect, ppp: f32, rgb: [u8; 3]) -> usize {
+    region_pixels(rgba, width, region, ppp)
+        .filter(|p| (0..3).all(|k| (p[k] as i32 - rgb[k] as i32).abs() <= 3))
+        .count()
 }
 
 fn messages(h: &Harness<'_, MrArmApp>) -> String {
@@ -471,18 +488,6 @@ fn controls_match_the_model_that_runs() {
     assert!(q
         .query_by_role_and_label(Role::Slider, "c1 [N m/rad]")
         .is_none());
-}
-
-/// Pixels in `region` (points) whose colour is within 3 of `rgb`.
-fn colour_pixels(rgba: &[u8], width: u32, region: egui::Rect, ppp: f32, rgb: [u8; 3]) -> usize {
-    rgba.chunks_exact(4)
-        .enumerate()
-        .filter(|(i, p)| {
-            let (x, y) = (*i as u32 % width, *i as u32 / width);
-            region.contains(egui::pos2(x as f32 / ppp, y as f32 / ppp))
-                && (0..3).all(|k| (p[k] as i32 - rgb[k] as i32).abs() <= 3)
-        })
-        .count()
 }
 
 /// The scene keeps its room and shows the whole robot, gripper C included, over the sky.

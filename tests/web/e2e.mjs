@@ -1,12 +1,12 @@
 // Browser end-to-end test of the mrarm page in Debian's chromium (playwright-core, never a
 // downloaded browser), on the WebGL2 and the WebGPU flag sets.
 // Usage: node tests/web/e2e.mjs URL SCREENSHOT_DIR
-import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { state, waitFor } from "./hooks.mjs";
+import { frameAfter, launch, modes, recordFrames } from "./browser.mjs";
 import { endurance } from "./endurance.mjs";
 import { designerCheck } from "./designer.mjs";
 import { sweepCheck } from "./sweep.mjs";
@@ -20,13 +20,6 @@ const url = process.argv[2] ?? "http://127.0.0.1:8091/";
 const shots = process.argv[3] ?? "web-shots";
 fs.mkdirSync(shots, { recursive: true });
 console.log(`screenshots go to ${path.resolve(shots)}`);
-
-const common = ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking",
-  "--disable-component-update", "--disable-sync", "--window-size=1280,800"];
-const modes = {
-  webgl2: ["--disable-gpu", "--enable-unsafe-swiftshader"],
-  webgpu: ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader", "--use-angle=swiftshader"],
-};
 
 let passed = 0, failed = 0;
 function check(cond, what) {
@@ -51,14 +44,7 @@ async function openPage(ctx, query, errors) {
   page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
   page.on("pageerror", (e) => errors.push(String(e)));
   // the times of the page's first animation frames (the first frame's check reads them)
-  await page.addInitScript(() => {
-    window.mrarmFrames = [];
-    const tick = () => {
-      window.mrarmFrames.push(performance.now());
-      if (window.mrarmFrames.length < 1000) requestAnimationFrame(tick);
-    };
-    requestAnimationFrame(tick);
-  });
+  await recordFrames(page);
   const t0 = Date.now();
   await page.goto(url + query);
   const s = await waitFor(page, (s) => s.frames >= 1, 90000, "the first frame");
@@ -75,7 +61,7 @@ async function dragCurrent(page, s, fraction) {
 function valueField(r) { return [r[0] + 100 + 8 + 16, r[1] + r[3] / 2]; }
 
 // The layout at a window size and zoom: the scene keeps its room and shows A, B and C.
-async function layoutCheck(browser, flags, mode, name, viewport, scale) {
+async function layoutCheck(browser, mode, name, viewport, scale) {
   const ctx = await browser.newContext({ viewport, deviceScaleFactor: scale });
   try {
     const errors = [];
@@ -102,9 +88,9 @@ async function layoutCheck(browser, flags, mode, name, viewport, scale) {
   }
 }
 
-for (const [mode, flags] of Object.entries(modes)) {
+for (const mode of modes) {
   console.log(`${mode}:`);
-  const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", headless: true, args: [...common, ...flags] });
+  const browser = await launch(mode);
   const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   // each page starts from the preset: the app's remembered setup is the workbench test's
   await ctx.addInitScript(() => { try { localStorage.removeItem("mrarm_ui"); } catch (e) { /* none */ } });
@@ -120,7 +106,7 @@ for (const [mode, flags] of Object.entries(modes)) {
     // the page's own clock since navigation: the app's first frame laid out, and the first
     // animation frame after it, which runs once that frame was painted
     const laid = later.first_frame_ms;
-    const drawn = await page.evaluate((t) => (window.mrarmFrames || []).find((x) => x > t), laid);
+    const drawn = await frameAfter(page, laid);
     const ms = (v) => (typeof v === "number" ? v.toFixed(0) : "?");
     console.log(`  first frame by the page's clock: laid out ${ms(laid)} ms, drawn by ${ms(drawn)} ms after navigation`);
     check(laid > 0 && drawn > laid && drawn <= firstFrameMs, `the page timed its first frame (${ms(laid)} / ${ms(drawn)} ms, seen at ${firstFrameMs} ms)`);
@@ -137,8 +123,10 @@ for (const [mode, flags] of Object.entries(modes)) {
     check(hull > 1500 && arm > 300, `the robot is drawn (hull ${hull}, arm ${arm} pixels)`);
     check(sky > 20000 && frameBg > 40000 && lines > 200, `the scene and the plots are drawn (sky ${sky}, plot frames ${frameBg}, plot lines ${lines} pixels)`);
     // the panels are transparent over the frame's clear, which paints their grey (src/app/visuals.rs)
-    const panel = pixels(shot, (r, g, b) => r === 27 && g === 27 && b === 27, [0, 300, 300, 790]);
-    check(panel > 0.5 * 300 * 490, `the controls panel shows the panels' grey (${panel} pixels)`);
+    const controls = [0, 300, 300, 790];
+    const panel = pixels(shot, (r, g, b) => r === 27 && g === 27 && b === 27, controls);
+    const area = (controls[2] - controls[0]) * (controls[3] - controls[1]);
+    check(panel > 0.5 * area, `the controls panel shows the panels' grey (${panel} of ${area} pixels)`);
     check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join(" | ").slice(0, 500) : ""}`);
 
     // a typed value commits on Enter, not on each keystroke
@@ -216,9 +204,9 @@ for (const [mode, flags] of Object.entries(modes)) {
 
     await offlineCheck({ browser, url, state, waitFor, check });
     await slowMachineCheck({ browser, url, state, waitFor, check });
-    await layoutCheck(browser, flags, mode, "1024x700", { width: 1024, height: 700 }, 1);
+    await layoutCheck(browser, mode, "1024x700", { width: 1024, height: 700 }, 1);
     // 150 % browser zoom of a 1280x800 window: 853x533 CSS pixels at 1.5 device pixels each
-    await layoutCheck(browser, flags, mode, "zoom150", { width: 853, height: 533 }, 1.5);
+    await layoutCheck(browser, mode, "zoom150", { width: 853, height: 533 }, 1.5);
   } catch (e) {
     failed++;
     console.log(`  FAILED: ${e.message}`);

@@ -3,40 +3,27 @@
 // was laid out and when it was on the screen (the first animation frame after it), by the page's
 // own clock since navigation, with the median and the range.
 // Usage: node tests/web/first_frame.mjs URL [N] [QUERY]   (scripts/first-frame runs it)
-import { chromium } from "playwright-core";
 import { waitFor } from "./hooks.mjs";
+import { frameAfter, launch, modes, recordFrames } from "./browser.mjs";
 
 const url = process.argv[2] ?? "http://127.0.0.1:8091/";
 const n = Number(process.argv[3] ?? 7);
 const query = process.argv[4] ?? "";
-const common = ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking",
-  "--disable-component-update", "--disable-sync", "--window-size=1280,800"];
-const modes = {
-  webgl2: ["--disable-gpu", "--enable-unsafe-swiftshader"],
-  webgpu: ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader", "--use-angle=swiftshader"],
-};
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const ms = (v) => v.toFixed(0);
 
-for (const [mode, flags] of Object.entries(modes)) {
-  const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", headless: true, args: [...common, ...flags] });
+for (const mode of modes) {
+  const browser = await launch(mode);
   const laid = [];
   const drawn = [];
   try {
     for (let k = 0; k < n; k++) {
       const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
       const page = await ctx.newPage();
-      await page.addInitScript(() => {
-        window.mrarmFrames = [];
-        const tick = () => {
-          window.mrarmFrames.push(performance.now());
-          if (window.mrarmFrames.length < 1000) requestAnimationFrame(tick);
-        };
-        requestAnimationFrame(tick);
-      });
+      await recordFrames(page);
       await page.goto(url + query);
       const s = await waitFor(page, (x) => x.frames >= 3, 90000, "the first frames");
-      const shown = await page.evaluate((t) => window.mrarmFrames.find((x) => x > t), s.first_frame_ms);
+      const shown = await frameAfter(page, s.first_frame_ms);
       laid.push(s.first_frame_ms);
       drawn.push(shown);
       await ctx.close();

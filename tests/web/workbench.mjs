@@ -5,13 +5,13 @@
 // native mrarm binary is at hand) and the summary JSON parses; a scenario TOML comes in by the
 // file picker and a road CSV by drag-and-drop; space, →, r and ? act; the UI scale and the last
 // setup come back on the next visit.
-import { chromium } from "playwright-core";
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { centre } from "./pointer.mjs";
 import { state, waitFor } from "./hooks.mjs";
+import { launch, modes } from "./browser.mjs";
 
 function nativeBinary() {
   const candidates = [process.env.MRARM_BIN, process.env.CARGO_TARGET_DIR && path.join(process.env.CARGO_TARGET_DIR, "release", "mrarm"), "target/release/mrarm"];
@@ -172,17 +172,11 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   const url = process.argv[2] ?? "http://127.0.0.1:8091/";
   const shots = process.argv[3] ?? "web-shots";
   fs.mkdirSync(shots, { recursive: true });
-  const common = ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking",
-    "--disable-component-update", "--disable-sync", "--window-size=1280,800"];
-  const modes = {
-    webgl2: ["--disable-gpu", "--enable-unsafe-swiftshader"],
-    webgpu: ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader", "--use-angle=swiftshader"],
-  };
   let passed = 0, failed = 0;
   const check = (c, what) => { if (c) { passed++; console.log(`  ok: ${what}`); } else { failed++; console.log(`  FAILED: ${what}`); } };
-  for (const [mode, flags] of Object.entries(modes)) {
+  for (const mode of modes) {
     console.log(`${mode}:`);
-    const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", headless: true, args: [...common, ...flags] });
+    const browser = await launch(mode);
     try {
       await workbenchCheck({ browser, url, check, shots, mode });
     } catch (e) {
