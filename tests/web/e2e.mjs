@@ -109,7 +109,9 @@ for (const mode of modes) {
     const drawn = await frameAfter(page, laid);
     const ms = (v) => (typeof v === "number" ? v.toFixed(0) : "?");
     console.log(`  first frame by the page's clock: laid out ${ms(laid)} ms, drawn by ${ms(drawn)} ms after navigation`);
-    check(laid > 0 && drawn > laid && drawn <= firstFrameMs, `the page timed its first frame (${ms(laid)} / ${ms(drawn)} ms, seen at ${firstFrameMs} ms)`);
+    // the test saw the frame count after the layout, but may have seen it before the painted
+    // frame's animation frame ran: only the layout is bounded by when the test saw it
+    check(laid > 0 && drawn > laid && laid <= firstFrameMs, `the page timed its first frame (${ms(laid)} / ${ms(drawn)} ms, seen at ${firstFrameMs} ms)`);
     await waitFor(page, (x) => x.t > 2.6, 60000, "the robot to reach the bump");
     const shot = await page.screenshot({ path: path.join(shots, `${mode}.png`) });
     const hull = pixels(shot, (r, g, b) => Math.abs(r - 77) < 20 && Math.abs(g - 102) < 20 && Math.abs(b - 71) < 20);
