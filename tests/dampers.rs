@@ -239,8 +239,23 @@ proptest! {
         let work = p.last().unwrap().work;
         // the work done on the damper (energy it absorbed) is never negative
         prop_assert!(work >= -1e-9, "{m:?}: work {work} J");
-        if m != DamperModel::None {
-            prop_assert!(work > 0.0, "{m:?} absorbed nothing");
+        match &d.kind {
+            DamperKind::None => {}
+            // the series spring against a rigid-plastic inner damper: inside the yield band the
+            // inner damper stands still and the spring gives back all it stored
+            DamperKind::Maxwell(mx) => {
+                let band = mx.inner.force_exact(1e-12, current, mx.inner.fluid.viscosity_40);
+                let peak = (0..=1000)
+                    .map(|j| stroke(duration * j as f64 / 1000.0).0.abs())
+                    .fold(0.0, f64::max)
+                    * mx.series_stiffness;
+                if peak < band {
+                    prop_assert!(work.abs() < 1e-9, "Maxwell inside its band ({peak} < {band} N) absorbed {work} J");
+                } else if peak > 1.1 * band {
+                    prop_assert!(work > 0.0, "Maxwell past its band ({peak} > {band} N) absorbed nothing");
+                }
+            }
+            _ => prop_assert!(work > 0.0, "{m:?} absorbed nothing"),
         }
     }
 }
