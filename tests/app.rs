@@ -296,6 +296,26 @@ fn a_payload_that_tips_the_robot_is_refused_in_the_page_words() {
 }
 
 #[test]
+fn a_robot_that_tips_over_stops_the_run_in_the_page_words() {
+    // the sliders' heaviest arm: the hull pitches over about 2 s after meeting the step
+    let mut h = harness(&["arm.m_b=34.6", "arm.m_c=39.4", "arm.payload=18.6"]);
+    for _ in 0..40 {
+        h.run_steps(1);
+        if h.state().live.stopped.is_some() {
+            break;
+        }
+    }
+    assert!(h.state().live.stopped.is_some(), "the run did not stop");
+    let text = messages(&h);
+    assert!(text.contains("the robot tips over at t = "), "{text}");
+    assert!(text.contains("bump height"), "{text}");
+    assert!(
+        !text.contains("terrain.height") && !text.contains("sim.dt"),
+        "{text}"
+    );
+}
+
+#[test]
 fn a_message_can_be_dismissed() {
     let mut h = harness(&["nonsense=1"]);
     h.run_steps(2);

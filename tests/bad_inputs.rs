@@ -242,6 +242,53 @@ fn a_diverging_run_stops_with_a_clear_error() {
 }
 
 #[test]
+fn a_robot_that_tips_over_ends_with_its_own_error() {
+    // the sliders' heaviest arm (92 kg at B and C) pitches the hull over after the step; the
+    // default arm (the same step) stays within a few degrees
+    let p = presets::find("default").unwrap();
+    let heavy = ["arm.m_b=34.6", "arm.m_c=39.4", "arm.payload=18.6"].map(String::from);
+    let run = |o: &[String]| {
+        let s = Scenario::from_toml_with_overrides(p.text, "default", o).unwrap();
+        mrarm::sim::run(
+            Model::build(&s, &presets::read_data).unwrap(),
+            true,
+            &mut |_| {},
+        )
+    };
+    let e = run(&heavy).unwrap_err();
+    let SimError::TippedOver { t, pitch } = e else {
+        panic!("not a tip-over: {e}");
+    };
+    assert!(
+        pitch.abs() > mrarm::sim::run::MAX_PITCH && pitch.abs() < 0.6,
+        "pitch {pitch} rad"
+    );
+    assert!(
+        t > 1.5 && t < 8.0,
+        "tipped at {t} s, before the step or after the run"
+    );
+    assert_names(
+        &e.to_string(),
+        &[
+            "tips over at t =",
+            "29 degrees",
+            "terrain.height",
+            "arm.m_b",
+        ],
+    );
+    let fine = run(&[]).unwrap();
+    let most = fine
+        .samples
+        .iter()
+        .map(|s| s.theta.abs())
+        .fold(0.0, f64::max);
+    assert!(
+        most > 0.005 && most < 0.2,
+        "default arm: largest pitch {most} rad"
+    );
+}
+
+#[test]
 fn a_step_higher_than_the_wheel_radius() {
     assert_names(
         &default_with(&["terrain.height=0.08"]),

@@ -1,6 +1,7 @@
 //! Random in-range scenarios: slider keys drawn from their registry ranges, across every damper
-//! model, control law and coupling. Each run ends with finite metrics or a clear refusal before
-//! running; none may diverge or panic.
+//! model, control law and coupling. Each run ends with finite metrics, a clear refusal before
+//! running, or a tip-over of a robot whose arm outweighs its suspension; none may diverge or
+//! panic.
 
 use mrarm::presets;
 use mrarm::sim::damper::DamperModel;
@@ -51,6 +52,8 @@ proptest! {
                 prop_assert!(m.rms_d_c.is_finite() && m.peak_d_c.is_finite() && m.peak_d_c < 1.0,
                     "{described}: rms {} peak {}", m.rms_d_c, m.peak_d_c);
             }
+            // a robot that falls over is a physical end of the run, said as such
+            Err(SimError::TippedOver { .. }) => {}
             Err(e) => prop_assert!(false, "{described}: {e}"),
         }
     }

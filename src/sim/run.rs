@@ -16,6 +16,15 @@ use crate::sim::state::State;
 /// Joint deviation beyond which the small-oscillation arm model is declared diverged [rad].
 pub const MAX_JOINT_DEVIATION: f64 = 1.0;
 
+/// Largest hull pitch [rad] (about 29 degrees) before a run ends: five times the pitch of the
+/// sliders' highest step at its worst speed (0.14 rad), where a robot whose pitch has no restoring
+/// moment left is falling over ([`SimError::TippedOver`]).
+pub const MAX_PITCH: f64 = 0.5;
+
+/// Fastest pitch rate [rad/s] at [`MAX_PITCH`] that is still a robot falling over (which passes it
+/// at about 1 rad/s); faster is an integration blowing up ([`SimError::Diverged`]).
+pub const MAX_TIPPING_RATE: f64 = 10.0;
+
 /// A model, its state and the driver's bookkeeping.
 #[derive(Clone, Debug)]
 pub struct Simulation {
@@ -145,6 +154,18 @@ fn check_state(model: &Model, state: &State) -> SimResult<()> {
             t: state.t,
             quantity: format!("{} is not finite", lay.name(i)),
         });
+    }
+    if model.motion.is_none() && model.plant.has_arm() {
+        let (pitch, rate) = (state.y[lay.hull + 1], state.y[lay.hull_rate + 1]);
+        if pitch.abs() > MAX_PITCH && rate.abs() <= MAX_TIPPING_RATE {
+            return Err(SimError::TippedOver { t: state.t, pitch });
+        }
+        if pitch.abs() > MAX_PITCH {
+            return Err(SimError::Diverged {
+                t: state.t,
+                quantity: format!("theta beyond {MAX_PITCH} rad at {:.0} rad/s", rate.abs()),
+            });
+        }
     }
     for k in 0..2 {
         if state.y[lay.arm + k].abs() > MAX_JOINT_DEVIATION {
