@@ -157,6 +157,37 @@ fn the_ghost_is_the_reference_arm_at_the_live_time() {
 }
 
 #[test]
+fn the_running_setups_own_reference_draws_no_ghost_over_the_live_arm() {
+    let mut h = harness();
+    assert!(h.state_mut().pin_reference());
+    let t = 2.9;
+    // R1 is the running setup: its arm is the live arm
+    assert!(h.state().compare.ghosts(&h.state().live, t, 5.0).is_empty());
+    h.state_mut().apply_overrides(
+        &["control.current1=0".into(), "control.current2=0".into()],
+        "test",
+    );
+    assert!(h.state_mut().pin_reference());
+    // now R2 runs: only R1's ghost is drawn, in R1's colour, where R1's arm is at t
+    let app = h.state();
+    let ghosts = app.compare.ghosts(&app.live, t, 5.0);
+    let r1 = &app.compare.references[0];
+    let want = scene::reference_arm(&r1.model, r1.at(t).unwrap(), 5.0, [0.0; 4]);
+    assert_eq!(ghosts.len(), want.len());
+    for (g, w) in ghosts.iter().zip(&want) {
+        match (g, w) {
+            (Prim::Segment { a, b, color, .. }, Prim::Segment { a: wa, b: wb, .. }) => {
+                assert!(a == wa && b == wb);
+                let c = mrarm::app::compare::COLOURS[0].to_array();
+                assert!((color[1] - c[1] as f32 / 255.0).abs() < 1e-6);
+            }
+            (Prim::Circle { c, .. }, Prim::Circle { c: wc, .. }) => assert_eq!(c, wc),
+            _ => panic!("not R1's arm: {g:?}"),
+        }
+    }
+}
+
+#[test]
 fn the_overlay_keeps_each_columns_extremes_in_bounded_points() {
     let mut h = harness();
     assert!(h.state_mut().pin_reference());

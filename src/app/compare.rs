@@ -5,6 +5,7 @@
 //! difference in %. "Back to it" restores a reference's setup.
 
 use super::runner::{changed_keys, LiveSim};
+use super::scene::{self, Prim};
 use crate::presets;
 use crate::sim::metrics::Summary;
 use crate::sim::outputs::Sample;
@@ -174,6 +175,30 @@ fn complete_run(model: Model) -> Result<(Vec<Sample>, Summary), String> {
 }
 
 impl Compare {
+    /// The pinned references' arms at the live run's simulated time `t` [s] as ghosts in their
+    /// colours, with the deviations magnified by `magnification`. None for a reference whose
+    /// setup is the running one: its arm is the live arm, and its ghost over it would hide the
+    /// live arm's colours and the other references' ghosts under it.
+    pub fn ghosts(&self, live: &LiveSim, t: f64, magnification: f64) -> Vec<Prim> {
+        let mut out = Vec::new();
+        for (i, r) in self.references.iter().enumerate() {
+            if r.scenario == live.scenario && r.data == live.data() {
+                continue;
+            }
+            if let Some(s) = r.at(t) {
+                // the scene's colours are given as they show on screen (see scene.rs)
+                let c = COLOURS[i].to_array().map(|x| x as f32 / 255.0);
+                out.extend(scene::reference_arm(
+                    &r.model,
+                    s,
+                    magnification,
+                    [c[0], c[1], c[2], 0.85],
+                ));
+            }
+        }
+        out
+    }
+
     /// Pins the running setup as a reference (runs it once, complete). Refused, with the reason
     /// in [`Compare::refused`], when three are pinned or the run fails.
     pub fn pin(&mut self, live: &LiveSim) -> bool {

@@ -137,24 +137,11 @@ impl MrArmApp {
         };
         let mut sc = scene::build(model, &sample, &opts);
         // the pinned references' arms at the live run's simulated time
-        let references = if live_scene {
-            &self.compare.references[..]
-        } else {
-            &[]
-        };
-        for (i, r) in references.iter().enumerate() {
-            if let Some(rs) = r.at(sample.t) {
-                // the scene's colours are given as they show on screen (see scene.rs)
-                let c = super::compare::COLOURS[i]
-                    .to_array()
-                    .map(|x| x as f32 / 255.0);
-                sc.prims.extend(scene::reference_arm(
-                    &r.model,
-                    rs,
-                    opts.magnification,
-                    [c[0], c[1], c[2], 0.85],
-                ));
-            }
+        if live_scene {
+            sc.prims.extend(
+                self.compare
+                    .ghosts(&self.live, sample.t, opts.magnification),
+            );
         }
         let painter = ui.painter_at(rect);
         let ppp = ui.ctx().pixels_per_point();

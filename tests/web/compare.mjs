@@ -1,7 +1,8 @@
 // Browser test of compare (called from e2e.mjs on each graphics path): the pin button pins the
 // running setup as a complete run named after its preset; with the dampers off a second pin is
 // named by the keys that differ and deviates more; the references' |dC| overlays the plots dashed
-// and their arms are drawn as ghosts in the scene (pixels of the references' colours); the table
+// and their arms are drawn as ghosts in the scene (pixels of the references' colours), except the
+// running setup's own, whose arm is the live arm; the table
 // compares; "back to it" restores the first setup; unpin removes one.
 import path from "node:path";
 import { press } from "./pointer.mjs";
@@ -50,11 +51,14 @@ export async function compareCheck({ ctx, openPage, state, waitFor, check, shots
     const later = await state(page);
     const scene = later.layout.scene;
     const plots = [scene[0], scene[1] + scene[3], scene[2], 800 - (scene[1] + scene[3])];
-    // R1 (dampers on) is not the running setup: its arm shows beside the live one
+    // R1 (dampers on) is not the running setup: its arm shows beside the live one; R2 is the
+    // running setup, whose arm is the live arm: no ghost of it covers the live arm (nor R1's)
     const teal = [20, 150, 170];
     const ghost = count(shot, teal, 45, scene);
     const dashed = count(shot, teal, 45, plots);
+    const own = count(shot, [200, 50, 200], 45, scene);
     check(ghost > 30, `the first reference's arm is drawn as a ghost in the scene (${ghost} pixels)`);
+    check(own < 10, `the running setup's own reference draws no ghost over the live arm (${own} pixels of its colour)`);
     check(dashed > 30, `its |dC| overlays the plots (${dashed} pixels)`);
 
     // back to the first: its setup runs again
