@@ -65,8 +65,8 @@ fn a_pinned_setup_is_its_complete_run_named_by_what_differs() {
     // the dampers off let C deviate more: the references differ in the right direction
     assert!(r2.summary.rms_d_c > rms_on * 1.05);
     assert!(
-        h.get_all_by_label("R2").count() >= 2,
-        "R2 in the list and the table"
+        h.get_all_by_label("ref 2").count() >= 2,
+        "ref 2 in the list and the table"
     );
     h.get_by_label_contains("control.current1 = 0");
 }

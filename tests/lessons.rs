@@ -200,7 +200,7 @@ fn a_lesson_starts_from_its_button_and_links_its_equation() {
         "control.current1 = 0.0, control.current2 = 0.0"
     );
     assert_eq!(app.live.scenario.control.current1, 1.0);
-    h.get_by_label_contains("Watch the dashed |dC| of R1");
+    h.get_by_label_contains("Watch the dashed |dC| of ref 1");
     h.get_all_by_label("about").next().unwrap().click();
     h.run_steps(3);
     assert!(h.state().lessons.about_open);

@@ -125,7 +125,7 @@ pub fn ui(ui: &mut egui::Ui, compare: &mut Compare, live: &mut LiveSim, now: f64
         ui.horizontal(|ui| {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 4.0), egui::Sense::hover());
             ui.painter().rect_filled(rect, 0.0, COLOURS[i]);
-            ui.label(egui::RichText::new(format!("R{}", i + 1)).strong());
+            ui.label(egui::RichText::new(format!("ref {}", i + 1)).strong());
             ui.label(egui::RichText::new(&r.name).small())
                 .on_hover_text(format!("pinned setup: {}", r.name));
         });
@@ -171,7 +171,7 @@ pub fn ui(ui: &mut egui::Ui, compare: &mut Compare, live: &mut LiveSim, now: f64
                 .on_hover_text("The current setup's complete run (t = 0 to its duration)");
             for i in 0..compare.references.len() {
                 ui.label(
-                    egui::RichText::new(format!("R{}", i + 1))
+                    egui::RichText::new(format!("ref {}", i + 1))
                         .strong()
                         .color(COLOURS[i]),
                 )

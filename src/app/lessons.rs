@@ -57,8 +57,8 @@ pub const LESSONS: &[Lesson] = &[
         common: &[],
         reference: &["control.current1=0", "control.current2=0"],
         setup: &[],
-        watch: "R1 is the robot with both MR dampers off (0 A); the live run has them at 1 A. \
-                Watch the dashed |dC| of R1 against the live |dC| after the bump, and the ghost \
+        watch: "Ref 1 is the robot with both MR dampers off (0 A); the live run has them at 1 A. \
+                Watch the dashed |dC| of ref 1 against the live |dC| after the bump, and the ghost \
                 arm against the live one. The table gives rms |dC| 15.7 mm off against 12.7 mm \
                 at 1 A: the dampers take the energy out of the arm's oscillation.",
         change: "Move the current slider from 0 to 2 A and watch rms |dC| in the table.",
@@ -73,7 +73,7 @@ pub const LESSONS: &[Lesson] = &[
         setup: &[],
         watch: "A 1 cm sine road of 0.27 m wavelength. At 0.6 m/s it shakes the robot at \
                 0.6 / 0.27 = 2.2 Hz, the arm's first natural frequency: |dC| builds up to an \
-                rms of about 39 mm. R1 drives the same road at 0.4 m/s (1.5 Hz): about 4 mm.",
+                rms of about 39 mm. Ref 1 drives the same road at 0.4 m/s (1.5 Hz): about 4 mm.",
         change: "Try speeds of 0.5, 0.7 and 0.9 m/s, or a stiffer shoulder (c1) to move the \
                  arm's frequency away from the road's.",
         equation: "f = v / λ;   resonance where f meets a natural frequency of the linearised model",
@@ -85,7 +85,7 @@ pub const LESSONS: &[Lesson] = &[
         common: &[],
         reference: &["control.current1=0", "control.current2=0"],
         setup: &["control.current1=2", "control.current2=2"],
-        watch: "The same step at 0 A (R1) and at the driver's full 2 A. rms |dC| falls from \
+        watch: "The same step at 0 A (ref 1) and at the driver's full 2 A. rms |dC| falls from \
                 15.7 mm to 11.1 mm, while the coils draw 40 W: the yield stress grows with the \
                 field and saturates near 200 kA/m, so each extra ampere buys less.",
         change: "Pin runs at 0.5 and 1 A too and compare the table's rms |dC| and coil power.",
@@ -98,7 +98,7 @@ pub const LESSONS: &[Lesson] = &[
         common: &[],
         reference: &["control.current1=2", "control.current2=2"],
         setup: &["control.law=skyhook"],
-        watch: "R1 holds both dampers at 2 A (rms |dC| 11.1 mm, 40 W). The live run switches \
+        watch: "Ref 1 holds both dampers at 2 A (rms |dC| 11.1 mm, 40 W). The live run switches \
                 them by the skyhook law: current only while the damper's force opposes the \
                 arm's absolute motion. It reaches 11.9 mm with 24 W.",
         change: "Try the continuous skyhook (control switching) and the feedback law.",
@@ -113,7 +113,7 @@ pub const LESSONS: &[Lesson] = &[
         setup: &["damper1.heat_capacity=3", "damper2.heat_capacity=3"],
         watch: "Plain oil dampers over sixteen steps, 45 s. Live, they have a tiny heat \
                 capacity and warm by 20 K: the oil thins and peak |dC| grows from bump to bump, \
-                to 55.2 mm against 52.7 mm for R1, whose dampers stay cool. Tick \"as fast as \
+                to 55.2 mm against 52.7 mm for ref 1, whose dampers stay cool. Tick \"as fast as \
                 possible\" to see the whole drive.",
         change: "Set both dampers to \"bingham (MR)\": the yield stress hardly depends on \
                  temperature, which is the paper's case for MR fluid.",
@@ -127,7 +127,7 @@ pub const LESSONS: &[Lesson] = &[
         reference: &["control.law=constant", "control.current1=2"],
         setup: &[],
         watch: "The paper's Fig. 3: a 50 kg body on an MR-damped suspension over a 6 kg track \
-                segment. R1 holds the damper at 2 A: rms body acceleration 6.9 m/s². The live \
+                segment. Ref 1 holds the damper at 2 A: rms body acceleration 6.9 m/s². The live \
                 run's skyhook law gives 3.1 m/s²: more damping is not more comfort.",
         change: "Set the law to constant at 0 A (5.6 m/s²) and compare the body and wheel plots.",
         equation: "Z_s/Z_r = k_t (c s + k) / (m_s m_u s⁴ + (m_s+m_u) c s³ + (m_s (k+k_t) + m_u k) s² + c k_t s + k k_t)",
