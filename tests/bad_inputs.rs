@@ -256,11 +256,12 @@ fn a_robot_that_tips_over_ends_with_its_own_error() {
         )
     };
     let e = run(&heavy).unwrap_err();
-    let SimError::TippedOver { t, pitch } = e else {
+    let SimError::TippedOver { t, pitch, limit } = e else {
         panic!("not a tip-over: {e}");
     };
+    assert_eq!(limit, mrarm::sim::run::MAX_PITCH);
     assert!(
-        pitch.abs() > mrarm::sim::run::MAX_PITCH && pitch.abs() < 0.6,
+        pitch.abs() > limit && pitch.abs() < 0.6,
         "pitch {pitch} rad"
     );
     assert!(

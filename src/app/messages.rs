@@ -220,12 +220,12 @@ pub fn describe(e: &SimError) -> String {
              wheels, so the robot would tip over; lower the payload or the arm's masses"
                 .to_string()
         }
-        SimError::TippedOver { t, .. } => format!(
+        SimError::TippedOver { t, limit, .. } => format!(
             "the robot tips over at t = {t:.2} s: its hull pitched past {:.0} degrees, more than the \
              model covers; lower the {}, the {} or the arm's masses",
-            crate::sim::run::MAX_PITCH.to_degrees(),
-            params::name_of("terrain.height"),
-            params::name_of("chassis.speed")
+            limit.to_degrees(),
+            params::name_of(crate::sim::scenario::registry::key::TERRAIN_HEIGHT),
+            params::name_of(crate::sim::scenario::registry::key::CHASSIS_SPEED)
         ),
         other => other.to_string(),
     }

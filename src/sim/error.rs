@@ -49,14 +49,16 @@ pub enum SimError {
         /// What went wrong, e.g. `q1 is not finite`.
         quantity: String,
     },
-    /// The hull pitched past [`crate::sim::run::MAX_PITCH`]: the robot tips over, which the
-    /// pitch-plane model with vertical contacts does not cover (a physical end of the run, not a
-    /// numerical one).
+    /// The hull pitched past the limit of the run (`MAX_PITCH` of the run module) at the rate
+    /// of a falling body: the robot tips over, which the pitch-plane model with vertical
+    /// contacts does not cover (a physical end of the run, not a numerical one).
     TippedOver {
         /// Simulated time [s] at which the pitch passed the limit.
         t: f64,
         /// The pitch then [rad].
         pitch: f64,
+        /// The limit [rad].
+        limit: f64,
     },
     /// Writing an output failed.
     Io {
@@ -104,12 +106,12 @@ impl fmt::Display for SimError {
                 "the simulation diverged at t = {t:.6} s ({quantity}); \
                  reduce sim.dt or check stiffnesses and masses"
             ),
-            SimError::TippedOver { t, .. } => write!(
+            SimError::TippedOver { t, limit, .. } => write!(
                 f,
                 "the robot tips over at t = {t:.3} s: its hull pitched past {:.0} degrees, beyond what \
                  the pitch-plane model covers; lower terrain.height or chassis.speed, lighten the arm \
                  (arm.m_b, arm.m_c, arm.payload) or stiffen the suspension",
-                crate::sim::run::MAX_PITCH.to_degrees()
+                limit.to_degrees()
             ),
             SimError::Io { file, message } => write!(f, "{file}: {message}"),
         }
