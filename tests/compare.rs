@@ -179,7 +179,9 @@ fn the_running_setups_own_reference_draws_no_ghost_over_the_live_arm() {
             (Prim::Segment { a, b, color, .. }, Prim::Segment { a: wa, b: wb, .. }) => {
                 assert!(a == wa && b == wb);
                 let c = mrarm::app::compare::COLOURS[0].to_array();
-                assert!((color[1] - c[1] as f32 / 255.0).abs() < 1e-6);
+                for k in 0..3 {
+                    assert!((color[k] - c[k] as f32 / 255.0).abs() < 1e-6, "{color:?}");
+                }
             }
             (Prim::Circle { c, .. }, Prim::Circle { c: wc, .. }) => assert_eq!(c, wc),
             _ => panic!("not R1's arm: {g:?}"),

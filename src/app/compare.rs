@@ -174,6 +174,12 @@ fn complete_run(model: Model) -> Result<(Vec<Sample>, Summary), String> {
         .map_err(|e| e.to_string())
 }
 
+/// The name of the `i`-th pinned reference (from 0) in the list, the table and the plot legend:
+/// "ref 1", not "R1", which names a damper force.
+pub fn label(i: usize) -> String {
+    format!("ref {}", i + 1)
+}
+
 impl Compare {
     /// The pinned references' arms at the live run's simulated time `t` [s] as ghosts in their
     /// colours, with the deviations magnified by `magnification`. None for a reference whose

@@ -2,7 +2,7 @@
 //! their colour, name, "back to it" and unpin, and the table of the current setup's complete run
 //! against each reference, with the difference in %.
 
-use super::compare::{percent, Compare, COLOURS};
+use super::compare::{label, percent, Compare, COLOURS};
 use super::runner::LiveSim;
 use crate::sim::metrics::Summary;
 use eframe::egui;
@@ -125,7 +125,7 @@ pub fn ui(ui: &mut egui::Ui, compare: &mut Compare, live: &mut LiveSim, now: f64
         ui.horizontal(|ui| {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 4.0), egui::Sense::hover());
             ui.painter().rect_filled(rect, 0.0, COLOURS[i]);
-            ui.label(egui::RichText::new(format!("ref {}", i + 1)).strong());
+            ui.label(egui::RichText::new(label(i)).strong());
             ui.label(egui::RichText::new(&r.name).small())
                 .on_hover_text(format!("pinned setup: {}", r.name));
         });
@@ -170,12 +170,8 @@ pub fn ui(ui: &mut egui::Ui, compare: &mut Compare, live: &mut LiveSim, now: f64
             ui.label(egui::RichText::new("now").strong())
                 .on_hover_text("The current setup's complete run (t = 0 to its duration)");
             for i in 0..compare.references.len() {
-                ui.label(
-                    egui::RichText::new(format!("ref {}", i + 1))
-                        .strong()
-                        .color(COLOURS[i]),
-                )
-                .on_hover_text("The reference, and now against it in %");
+                ui.label(egui::RichText::new(label(i)).strong().color(COLOURS[i]))
+                    .on_hover_text("The reference, and now against it in %");
             }
             ui.end_row();
             for (label, tip, f, unit) in rows {

@@ -190,7 +190,7 @@ fn overlay(plot: &mut egui_plot::PlotUi<'_>, compare: &Compare, range: (f64, f64
             };
             plot.line(
                 // one legend entry per reference for both of its traces
-                Line::new(format!("ref {}", i + 1), PlotPoints::from(pts))
+                Line::new(super::compare::label(i), PlotPoints::from(pts))
                     .color(REFERENCE_COLOURS[i])
                     .style(style),
             );
@@ -385,7 +385,7 @@ impl Plots {
                         if self.legend && p.title == DEVIATIONS {
                             for i in 0..compare.references.len() {
                                 job.append(
-                                    &format!("- - ref {}", i + 1),
+                                    &format!("- - {}", super::compare::label(i)),
                                     8.0,
                                     egui::TextFormat::simple(font.clone(), REFERENCE_COLOURS[i]),
                                 );

@@ -157,17 +157,18 @@ fn check_state(model: &Model, state: &State) -> SimResult<()> {
     }
     if model.motion.is_none() && model.plant.has_arm() {
         let (pitch, rate) = (state.y[lay.hull + 1], state.y[lay.hull_rate + 1]);
-        if pitch.abs() > MAX_PITCH && rate.abs() <= MAX_TIPPING_RATE {
-            return Err(SimError::TippedOver {
-                t: state.t,
-                pitch,
-                limit: MAX_PITCH,
-            });
-        }
         if pitch.abs() > MAX_PITCH {
-            return Err(SimError::Diverged {
-                t: state.t,
-                quantity: format!("theta beyond {MAX_PITCH} rad at {:.0} rad/s", rate.abs()),
+            return Err(if rate.abs() <= MAX_TIPPING_RATE {
+                SimError::TippedOver {
+                    t: state.t,
+                    pitch,
+                    limit: MAX_PITCH,
+                }
+            } else {
+                SimError::Diverged {
+                    t: state.t,
+                    quantity: format!("theta beyond {MAX_PITCH} rad at {:.0} rad/s", rate.abs()),
+                }
             });
         }
     }
