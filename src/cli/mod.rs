@@ -12,6 +12,7 @@ mod laws;
 mod modes;
 mod presets;
 pub mod report;
+pub mod report_step;
 mod simulate;
 mod sweep;
 pub mod table;
@@ -52,7 +53,8 @@ pub enum Command {
     Design(design::DesignArgs),
     /// Compare every control law with passive-off and passive-on on three bumps (Markdown).
     Laws(laws::LawsArgs),
-    /// Print a result table that the README or docs quote (paper, coupling, stiffness, laws, accuracy).
+    /// Print a result table that the README or docs quote (paper, coupling, stiffness, laws,
+    /// accuracy, step).
     Report(report::ReportArgs),
 }
 

@@ -18,13 +18,14 @@ pub const TABLES: &[(&str, &str)] = &[
     ("stiffness", "docs/model.md"),
     ("laws", "docs/control.md"),
     ("accuracy", "docs/accuracy.md"),
+    ("step", "docs/accuracy.md"),
 ];
 
 /// Arguments of `mrarm report`.
 #[derive(Args, Debug)]
 pub struct ReportArgs {
     /// Which table: paper (README), coupling and stiffness (docs/model.md), laws
-    /// (docs/control.md), accuracy (docs/accuracy.md).
+    /// (docs/control.md), accuracy and step (docs/accuracy.md).
     pub table: String,
 }
 
@@ -42,6 +43,7 @@ pub fn table(name: &str) -> SimResult<String> {
         "stiffness" => stiffness(),
         "laws" => laws_markdown("default"),
         "accuracy" => accuracy(),
+        "step" => super::report_step::step_table(),
         _ => Err(SimError::invalid(
             "report",
             name,
