@@ -44,7 +44,10 @@ fn the_step_is_limited_by_the_dampers_kinks_and_the_held_arms_preyield_modes() {
 
     // the held arm's response is its pre-yield modes, which RK4 damps at long steps
     let rough = row(&rows, "rough road");
-    assert!(rough.rms[0].abs() < 1e-3 && rough.peak[0].abs() < 1e-3, "{rough:?}");
+    assert!(
+        rough.rms[0].abs() < 1e-3 && rough.peak[0].abs() < 1e-3,
+        "{rough:?}"
+    );
     assert!(rough.rms[1].abs() > 3e-3, "{rough:?}");
     assert!(rough.rms[2].abs() > 1e-2, "{rough:?}");
 }
