@@ -46,9 +46,9 @@ pub struct StepErrors {
     /// What the row says.
     pub label: &'static str,
     /// Peak |dC| against the reference's, relative [-], at each step.
-    pub peak: [f64; 3],
+    pub peak: [f64; STEPS.len()],
     /// rms |dC| against the reference's, relative [-], at each step.
-    pub rms: [f64; 3],
+    pub rms: [f64; STEPS.len()],
 }
 
 /// The errors of every setup.
@@ -59,8 +59,8 @@ pub fn step_errors() -> SimResult<Vec<StepErrors>> {
             let reference = summary_at(preset, set, REFERENCE_DT)?;
             let mut row = StepErrors {
                 label,
-                peak: [0.0; 3],
-                rms: [0.0; 3],
+                peak: [0.0; STEPS.len()],
+                rms: [0.0; STEPS.len()],
             };
             for (j, dt) in STEPS.iter().enumerate() {
                 let s = summary_at(preset, set, *dt)?;
