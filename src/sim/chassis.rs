@@ -103,6 +103,8 @@ pub struct ChassisModel {
     pub wheel_radius: f64,
     /// Unsprung mass per station [kg].
     pub wheel_mass: f64,
+    /// Its reciprocal [1/kg]: the right-hand side multiplies rather than divides.
+    pub inv_wheel_mass: f64,
     /// Suspension stiffness [N/m].
     pub k_s: f64,
     /// Suspension damping [N s/m].
@@ -162,6 +164,7 @@ impl ChassisModel {
             stations: c.wheel_x.clone(),
             wheel_radius: c.wheel_radius,
             wheel_mass: c.wheel_mass,
+            inv_wheel_mass: 1.0 / c.wheel_mass,
             k_s: c.suspension_stiffness,
             c_s: c.suspension_damping,
             k_t: c.track_stiffness,

@@ -59,7 +59,7 @@ impl Thermal {
     /// is the one `t` needs.
     pub fn viscosity_factor_memo(&self, t: f64, memo: &mut ViscosityMemo) -> f64 {
         let k = self.viscosity_coefficient;
-        let anchor = (t / ANCHOR_SPACING).round() * ANCHOR_SPACING;
+        let anchor = round_to_integer(t / ANCHOR_SPACING) * ANCHOR_SPACING;
         let d = -k * (t - anchor);
         if d.is_nan() || d.abs() > SERIES_REACH {
             // a steep law (k beyond 0.05 1/K), or a temperature that is not finite
@@ -74,6 +74,16 @@ impl Thermal {
         }
         memo.factor * (1.0 + d * (1.0 + d * (0.5 + d * (1.0 / 6.0 + d * (1.0 / 24.0)))))
     }
+}
+
+/// `x` rounded to the nearest integer (ties to even) by adding and taking away `1.5 * 2^52`, at
+/// which the doubles are the integers: exact for `|x| < 2^51`, two additions where `f64::round`
+/// is a call into compiler-builtins on x86-64 without SSE4.1, the same on every target. Beyond
+/// `2^51` (no temperature) it is within one of `x`; infinities and NaN come back as they are.
+#[inline(always)]
+fn round_to_integer(x: f64) -> f64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    (x + SHIFT) - SHIFT
 }
 
 /// Spacing of the anchor temperatures of [`Thermal::viscosity_factor`] [K] (a power of two, so

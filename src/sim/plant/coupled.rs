@@ -11,8 +11,9 @@ use crate::sim::arm::G;
 use crate::sim::plant::model::Model;
 use nalgebra::{Matrix4, Vector4};
 
-fn perp(v: [f64; 2]) -> [f64; 2] {
-    [-v[1], v[0]]
+/// `perp(a) . b` for `perp(x, z) = (-z, x)`: the z component of `a x b`.
+fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
 }
 
 fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
@@ -55,36 +56,40 @@ pub fn coupled_accelerations(
     let a = [ax * c - az * s, ax * s + az * c]; // A - O
     let (pose, _) = arm.pose_sin_cos(a, theta, q, sc.theta, sc.q);
     let (b, cc) = (pose.b, pose.c);
-    let up = [0.0, 1.0];
-    let jb = [up, perp(b), perp(sub(b, a)), [0.0, 0.0]];
-    let jc = [up, perp(cc), perp(sub(cc, a)), perp(sub(cc, b))];
+    let (ba, ca, cb) = (sub(b, a), sub(cc, a), sub(cc, b));
     let w1 = dtheta + dq[0];
     let w2 = w1 + dq[1];
     let w0 = dtheta * dtheta;
     let bias_b = [
-        -w0 * a[0] - w1 * w1 * (b[0] - a[0]),
-        -w0 * a[1] - w1 * w1 * (b[1] - a[1]) + G,
+        -w0 * a[0] - w1 * w1 * ba[0],
+        -w0 * a[1] - w1 * w1 * ba[1] + G,
     ];
-    let bias_c = [
-        bias_b[0] - w2 * w2 * (cc[0] - b[0]),
-        bias_b[1] - w2 * w2 * (cc[1] - b[1]),
-    ];
+    let bias_c = [bias_b[0] - w2 * w2 * cb[0], bias_b[1] - w2 * w2 * cb[1]];
+    let (mb, mc) = (arm.m_b, arm.m_c);
+    // M = diag(M_h, J_h, 0, 0) + m_B J_B^T J_B + m_C J_C^T J_C, entry by entry: the columns of
+    // the Jacobians are `z = (0, 1)` and perpendiculars, and `perp(u) . perp(v) = u . v`,
+    // `z . perp(v) = v_x`, `perp(u) . v = cross(u, v)`; the lower triangle only, which is all
+    // the solve reads
     let mut m = [[0.0; 4]; 4];
-    m[0][0] = ch.hull_mass;
-    m[1][1] = ch.hull_inertia;
-    let mut r = [
-        sum_f - ch.hull_mass * G,
-        sum_m,
-        tau_d[0] + arm.tau10 - arm.c1 * q[0] - arm.b1 * dq[0],
-        tau_d[1] + arm.tau20 - arm.c2 * q[1] - arm.b2 * dq[1],
+    m[0][0] = ch.hull_mass + mb + mc;
+    m[1][0] = mb * b[0] + mc * cc[0];
+    m[1][1] = ch.hull_inertia + mb * dot(b, b) + mc * dot(cc, cc);
+    m[2][0] = mb * ba[0] + mc * ca[0];
+    m[2][1] = mb * dot(b, ba) + mc * dot(cc, ca);
+    m[2][2] = mb * dot(ba, ba) + mc * dot(ca, ca);
+    m[3][0] = mc * cb[0];
+    m[3][1] = mc * dot(cc, cb);
+    m[3][2] = mc * dot(ca, cb);
+    m[3][3] = mc * dot(cb, cb);
+    let r = [
+        sum_f - ch.hull_mass * G - (mb * bias_b[1] + mc * bias_c[1]),
+        sum_m - (mb * cross(b, bias_b) + mc * cross(cc, bias_c)),
+        tau_d[0] + arm.tau10
+            - arm.c1 * q[0]
+            - arm.b1 * dq[0]
+            - (mb * cross(ba, bias_b) + mc * cross(ca, bias_c)),
+        tau_d[1] + arm.tau20 - arm.c2 * q[1] - arm.b2 * dq[1] - mc * cross(cb, bias_c),
     ];
-    // the lower triangle only: the solve reads no more of the symmetric matrix
-    for i in 0..4 {
-        for j in 0..=i {
-            m[i][j] += arm.m_b * dot(jb[i], jb[j]) + arm.m_c * dot(jc[i], jc[j]);
-        }
-        r[i] -= arm.m_b * dot(jb[i], bias_b) + arm.m_c * dot(jc[i], bias_c);
-    }
     let x = solve4(&m, r);
     (x[0], x[1], [x[2], x[3]])
 }

@@ -17,6 +17,11 @@ pub struct Probe {
     pub z_hull: f64,
     /// Total contact force per station `F_zi` [N] (static loads with prescribed motion).
     pub contact: [f64; MAX_WHEELS],
+    /// `(sin, cos)` of the hull pitch (with a simulated chassis; the sample computes them for a
+    /// prescribed base motion).
+    pub theta_sc: (f64, f64),
+    /// `(sin, cos)` of the joint deviations.
+    pub q_sc: [(f64, f64); 2],
     /// Joint deviations [rad].
     pub q: [f64; 2],
     /// Joint rates [rad/s].

@@ -41,19 +41,25 @@ pub fn rhs(
         sc = theta.lsin_cos();
         let (s, c) = sc;
         let x_hull = ch.speed * t;
-        for i in 0..lay.wheels {
-            let a = ch.stations[i];
-            let zw = y[lay.wheel + i];
-            let dzw = y[lay.wheel_rate + i];
+        // every per-station slice has the same length: the loop's indexing needs no checks
+        let n = lay.wheels;
+        let (stations, statics) = (&ch.stations[..n], &ch.contact_static[..n]);
+        let (gaps, preloads) = (&ch.gap[..n], &ch.suspension_static[..n]);
+        let (zw, dzw) = (&y[lay.wheel..][..n], &y[lay.wheel_rate..][..n]);
+        dy[lay.wheel..][..n].copy_from_slice(dzw);
+        let ddzw = &mut dy[lay.wheel_rate..][..n];
+        let contacts = &mut p.contact[..n];
+        let (a_s, a_c) = (ch.speed, dtheta * c);
+        for i in 0..n {
+            let a = stations[i];
             let (ze, slope) = model.track.at(&model.road, x_hull + a);
-            let dze = slope * ch.speed;
-            let w = ch.contact_static[i];
-            let contact = (w + ch.k_t * (ze - zw - ch.gap[i]) + ch.c_t * (dze - dzw)).max(0.0);
-            let fs = ch.k_s * (zw - z - a * s) + ch.c_s * (dzw - dz - a * dtheta * c);
-            dy[lay.wheel + i] = dzw;
-            dy[lay.wheel_rate + i] = (contact - w - fs) / ch.wheel_mass;
-            p.contact[i] = contact;
-            let f = ch.suspension_static[i] + fs;
+            let w = statics[i];
+            let contact =
+                (w + ch.k_t * (ze - zw[i] - gaps[i]) + ch.c_t * (slope * a_s - dzw[i])).max(0.0);
+            let fs = ch.k_s * (zw[i] - z - a * s) + ch.c_s * (dzw[i] - dz - a * a_c);
+            ddzw[i] = (contact - w - fs) * ch.inv_wheel_mass;
+            contacts[i] = contact;
+            let f = preloads[i] + fs;
             sum_f += f;
             sum_m += f * a * c;
         }
@@ -86,6 +92,8 @@ pub fn rhs(
     }
     p.q = q;
     p.dq = dq;
+    p.q_sc = q_sc;
+    p.theta_sc = sc;
 
     // --- hull accelerations, hinge A kinematics and arm accelerations ---
     let ddq = match &model.motion {
@@ -222,9 +230,13 @@ pub fn damper_views(model: &Model, m: &Sensors, kp: f64, kd: f64) -> [DamperView
 pub fn sample(model: &Model, state: &State, p: &Probe) -> Sample {
     let b = &p.base;
     let a = [b.x, model.hinge_height() + b.z];
-    // three sines and cosines serve both poses and the accelerations
-    let theta_sc = b.theta.lsin_cos();
-    let q_sc = [p.q[0].lsin_cos(), p.q[1].lsin_cos()];
+    // the evaluation's sines and cosines serve both poses and the accelerations
+    let theta_sc = if model.motion.is_some() {
+        b.theta.lsin_cos()
+    } else {
+        p.theta_sc
+    };
+    let q_sc = p.q_sc;
     let (pose, [(s1, c1), (s2, c2)]) = model.arm.pose_sin_cos(a, b.theta, p.q, theta_sc, q_sc);
     let (nominal, _) = model
         .arm

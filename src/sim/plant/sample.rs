@@ -1,7 +1,6 @@
 //! One output sample (MODEL.md section 12) and the output columns that read it: what each plant
 //! produces, and what the CSV, the plots and the analyses read.
 
-use crate::sim::math::Libm;
 use crate::sim::plant::model::Model;
 use crate::sim::plant::Probe;
 use crate::sim::state::{State, MAX_WHEELS};
@@ -113,14 +112,15 @@ impl Sample {
         model.plant.sample(model, state, p)
     }
 
-    /// Magnitude of `dB` [m].
+    /// Magnitude of `dB` [m] (a square root, exactly rounded: displacements are far from the
+    /// overflow that `hypot` guards against).
     pub fn d_b_abs(&self) -> f64 {
-        self.d_b[0].lhypot(self.d_b[1])
+        (self.d_b[0] * self.d_b[0] + self.d_b[1] * self.d_b[1]).sqrt()
     }
 
     /// Magnitude of `dC` [m].
     pub fn d_c_abs(&self) -> f64 {
-        self.d_c[0].lhypot(self.d_c[1])
+        (self.d_c[0] * self.d_c[0] + self.d_c[1] * self.d_c[1]).sqrt()
     }
 
     /// The CSV column names of a model (see [`crate::sim::plant::Plant::columns`]).

@@ -40,9 +40,13 @@ pub struct TrackPad {
     dx: f64,
     /// `1 / dx` [1/m]: evaluations multiply rather than divide.
     inv_dx: f64,
-    /// Height [m] and slope times `dx` [m] of each node (the Hermite basis's tangent), side by
-    /// side: one evaluation reads two neighbouring pairs from one cache line.
-    nodes: Vec<[f64; 2]>,
+    /// The cubic Hermite interpolant of each panel between two nodes, by its coefficients in the
+    /// panel's fraction `f`: `z = c0 + f (c1 + f (c2 + f c3))` [m] (`c1` is the slope at the left
+    /// node times `dx`). One evaluation reads one panel's four, from one cache line, and takes
+    /// Horner's six operations where the Hermite basis takes about twenty.
+    panels: Vec<[f64; 4]>,
+    /// Height [m] and slope times `dx` [m] of the first and the last node, held beyond the table.
+    ends: [[f64; 2]; 2],
 }
 
 impl TrackPad {
@@ -94,7 +98,8 @@ impl TrackPad {
                 x_lo: lo,
                 dx,
                 inv_dx: 1.0 / dx,
-                nodes: Vec::new(),
+                panels: Vec::new(),
+                ends: [[0.0; 2]; 2],
             });
         }
         let envelope: Vec<(f64, f64)> = (0..n).map(at).collect();
@@ -103,6 +108,11 @@ impl TrackPad {
             .map(|i| road.envelope(lo + (i as f64 + 0.5) * dx, r).0)
             .collect();
         let (height, slope) = average(&envelope, &mid, half as usize, dx);
+        let nodes: Vec<[f64; 2]> = height
+            .iter()
+            .zip(&slope)
+            .map(|(&z, &m)| [z, m * dx])
+            .collect();
         Ok(TrackPad {
             radius: r,
             length: pad,
@@ -110,11 +120,8 @@ impl TrackPad {
             x_lo: lo,
             dx,
             inv_dx: 1.0 / dx,
-            nodes: height
-                .iter()
-                .zip(&slope)
-                .map(|(&z, &m)| [z, m * dx])
-                .collect(),
+            panels: nodes.windows(2).map(|w| hermite(w[0], w[1])).collect(),
+            ends: [nodes[0], nodes[n - 1]],
         })
     }
 
@@ -126,30 +133,20 @@ impl TrackPad {
             return self.rigid(road, x);
         }
         let s = (x - self.x_lo) * self.inv_dx;
-        let last = self.nodes.len() - 1;
-        if s <= 0.0 {
-            let [z, m] = self.nodes[0];
-            return (z, m * self.inv_dx);
+        if s > 0.0 {
+            // s > 0: truncation is the floor (and needs no call to libm's floor); the signed
+            // conversion is the processor's own, the unsigned one needs a range fix-up
+            let i = s as i64 as usize;
+            if let Some(&[c0, c1, c2, c3]) = self.panels.get(i) {
+                let f = s - i as f64;
+                let z = c0 + f * (c1 + f * (c2 + f * c3));
+                let dz = c1 + f * (2.0 * c2 + f * (3.0 * c3));
+                return (z, dz * self.inv_dx);
+            }
         }
-        // s > 0: truncation is the floor (and needs no call to libm's floor)
-        let i = s as usize;
-        if i >= last {
-            let [z, m] = self.nodes[last];
-            return (z, m * self.inv_dx);
-        }
-        // cubic Hermite on the nodes' heights and exact slopes, and its derivative
-        let f = s - i as f64;
-        let ([z0, m0], [z1, m1]) = (self.nodes[i], self.nodes[i + 1]);
-        let (f2, f3) = (f * f, f * f * f);
-        let z = (2.0 * f3 - 3.0 * f2 + 1.0) * z0
-            + (f3 - 2.0 * f2 + f) * m0
-            + (-2.0 * f3 + 3.0 * f2) * z1
-            + (f3 - f2) * m1;
-        let dz = (6.0 * f2 - 6.0 * f) * z0
-            + (3.0 * f2 - 4.0 * f + 1.0) * m0
-            + (-6.0 * f2 + 6.0 * f) * z1
-            + (3.0 * f2 - 2.0 * f) * m1;
-        (z, dz * self.inv_dx)
+        // beyond the table (or NaN) the nearest end holds
+        let [z, m] = self.ends[usize::from(s > 0.0)];
+        (z, m * self.inv_dx)
     }
 
     /// The rigid wheel's envelope, out of line: the table's evaluation is inlined into the
@@ -158,6 +155,17 @@ impl TrackPad {
     fn rigid(&self, road: &Road, x: f64) -> (f64, f64) {
         road.envelope(x, self.radius)
     }
+}
+
+/// The coefficients in the fraction `f` of the cubic Hermite interpolant between nodes `a` and `b`,
+/// each a height [m] and a slope times the spacing [m].
+fn hermite([z0, m0]: [f64; 2], [z1, m1]: [f64; 2]) -> [f64; 4] {
+    [
+        z0,
+        m0,
+        3.0 * (z1 - z0) - 2.0 * m0 - m1,
+        2.0 * (z0 - z1) + m0 + m1,
+    ]
 }
 
 /// The moving average of the envelope over `2 half` nodes (prefix integral of Simpson panels,
