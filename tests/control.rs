@@ -200,3 +200,75 @@ fn sensor_delay_shifts_the_command_by_whole_samples() {
     let (now, late) = (run_with("0"), run_with("0.01"));
     assert_ne!(now, late);
 }
+
+#[test]
+fn rates_of_rounding_size_are_rest() {
+    use mrarm::sim::control::laws::REST_RATE;
+    // a standing robot's joints move by about 1e-19 rad: no law asks for a force then
+    let still = view(3e-19, -2e-18, 1e-18);
+    for law in [Law::Skyhook, Law::Groundhook, Law::Hybrid] {
+        assert_eq!(desired_force(law, &G, &still), 0.0, "{law:?}");
+    }
+    assert!(!is_dissipative(1.0, 0.5 * REST_RATE));
+    assert!(!is_dissipative(-1.0, -0.5 * REST_RATE));
+    // just beyond the floor the laws act as before
+    let slow = view(10.0 * REST_RATE, 20.0 * REST_RATE, 0.0);
+    assert!(desired_force(Law::Skyhook, &G, &slow) > 0.0);
+    assert!(is_dissipative(1.0, 2.0 * REST_RATE));
+}
+
+/// The summary of a default-preset run with `law` and `extra` overrides.
+fn law_summary(law: &str, extra: &[&str]) -> mrarm::sim::metrics::Summary {
+    let mut o = vec![law];
+    o.extend_from_slice(extra);
+    run(common::preset_model("default", &o), false, &mut |_| {})
+        .unwrap()
+        .summary
+}
+
+#[test]
+fn no_law_spends_current_while_the_robot_stands_still() {
+    // the first 2 s are the flat approach (the front station meets the step at about 2.5 s);
+    // before the rest floor, on-off skyhook spent 31 W there on rounding noise
+    for law in [
+        "control.law=skyhook",
+        "control.law=groundhook",
+        "control.law=hybrid",
+        "control.law=feedback",
+    ] {
+        for switching in ["control.switching=on-off", "control.switching=continuous"] {
+            let s = law_summary(law, &[switching, "sim.duration=2"]);
+            assert_eq!(s.coil_power, 0.0, "{law} {switching}");
+        }
+    }
+}
+
+#[test]
+fn on_off_laws_do_not_hang_on_the_last_bit() {
+    // one unit in the last place of the hull's mass changes the rounding of the static
+    // equilibrium, and so the noise a standing robot moves by; before the rest floor the on-off
+    // skyhook's coil power on the flat approach went from 31.2 W to 22.3 W with it
+    for law in [
+        "control.law=skyhook",
+        "control.law=groundhook",
+        "control.law=hybrid",
+        "control.law=feedback",
+    ] {
+        let a = law_summary(law, &["chassis.mass=180"]);
+        let b = law_summary(law, &["chassis.mass=180.00000000000003"]);
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-12);
+        assert!(
+            close(a.coil_power, b.coil_power),
+            "{law}: {} W vs {} W",
+            a.coil_power,
+            b.coil_power
+        );
+        assert!(
+            close(a.rms_d_c, b.rms_d_c),
+            "{law}: {} vs {}",
+            a.rms_d_c,
+            b.rms_d_c
+        );
+        assert!(close(a.residual_d_c, b.residual_d_c), "{law}");
+    }
+}

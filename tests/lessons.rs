@@ -121,7 +121,7 @@ fn skyhook_and_constant_current_quote_the_core() {
     quoted(constant.rms_d_c * 1e3, 11.1, "rms |dC| at 2 A");
     quoted(constant.coil_power, 40.0, "coil power at 2 A");
     quoted(sky.rms_d_c * 1e3, 11.9, "rms |dC| with skyhook");
-    quoted(sky.coil_power, 24.4, "coil power with skyhook");
+    quoted(sky.coil_power, 17.8, "coil power with skyhook");
 }
 
 #[test]

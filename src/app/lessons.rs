@@ -100,7 +100,8 @@ pub const LESSONS: &[Lesson] = &[
         setup: &["control.law=skyhook"],
         watch: "Ref 1 holds both dampers at 2 A (rms |dC| 11.1 mm, 40 W). The live run switches \
                 them by the skyhook law: current only while the damper's force opposes the \
-                arm's absolute motion. It reaches 11.9 mm with 24 W.",
+                arm's absolute motion, and none while the arm stands still. It reaches \
+                11.9 mm with 18 W.",
         change: "Try the continuous skyhook (control switching) and the feedback law.",
         equation: "I = I_max if ω_abs · ω_rel > 0, else 0   (Karnopp's on-off skyhook)",
         about: "Control",

@@ -32,14 +32,32 @@ pub struct Gains {
     pub alpha: f64,
 }
 
-/// The damper force [N] (> 0 resisting extension) a law asks for; 0 where it asks for none.
+/// Rates [m/s or rad/s] that the switching decisions take for rest. A robot standing still moves
+/// by rounding alone (its joints by about 1e-19 rad on the flat approach of the default preset),
+/// and the signs of such rates would switch an on-off law's current on and off at random (about
+/// 30 W of coil power on that approach, which moved by 10 % with the order of a product). The
+/// smallest motion the outputs resolve, 1 nm at 10 Hz, has rates near 1e-7.
+pub const REST_RATE: f64 = 1e-12;
+
+/// The sign of a rate for the switching decisions: 0 at rest (below [`REST_RATE`]).
+fn sign_beyond_rest(rate: f64) -> f64 {
+    if rate.abs() <= REST_RATE {
+        0.0
+    } else {
+        rate.signum()
+    }
+}
+
+/// The damper force [N] (> 0 resisting extension) a law asks for; 0 where it asks for none, and
+/// wherever the damper or the body the law watches is at rest ([`REST_RATE`]).
 pub fn desired_force(law: Law, g: &Gains, d: &DamperView) -> f64 {
-    let sky = if d.upper * d.rate > 0.0 {
+    let rate = sign_beyond_rest(d.rate);
+    let sky = if sign_beyond_rest(d.upper) * rate > 0.0 {
         g.skyhook * d.upper / d.lever
     } else {
         0.0
     };
-    let ground = if d.lower * d.rate < 0.0 {
+    let ground = if sign_beyond_rest(d.lower) * rate < 0.0 {
         -g.groundhook * d.lower / d.lever
     } else {
         0.0
@@ -54,9 +72,10 @@ pub fn desired_force(law: Law, g: &Gains, d: &DamperView) -> f64 {
     }
 }
 
-/// Whether a force is one the damper can deliver: it must oppose the damper's motion.
+/// Whether a force is one the damper can deliver: it must oppose the damper's motion, and a
+/// damper at rest ([`REST_RATE`]) is asked for none.
 pub fn is_dissipative(force: f64, rate: f64) -> bool {
-    force * rate > 0.0
+    force * sign_beyond_rest(rate) > 0.0
 }
 
 /// Current of the `pulse` law at time `t` [s].
