@@ -161,8 +161,21 @@ impl Bingham {
     /// [`Bingham::elastic_force`] at the yield stress `tau` [Pa] the current gives.
     #[inline(always)]
     pub fn elastic_force_at(&self, v: f64, e: f64, tau: f64, eta: f64) -> ElasticForce {
-        let hold = self.yield_force(0.0, eta, tau) + self.seal_friction;
-        let flow = (self.yield_force(v, eta, tau) - self.yield_force(0.0, eta, tau)) * v.signum();
+        let (rest, flow) = if tau > 0.0 {
+            let area = self.area();
+            let y = tau * (area * self.pole_length / self.gap);
+            let viscous = 12.0 * (area * v).abs() * eta;
+            let plastic = 0.8 * self.width() * self.gap * self.gap * tau;
+            let growth = if viscous == 0.0 || viscous + plastic <= 0.0 {
+                0.0
+            } else {
+                viscous / (viscous + plastic)
+            };
+            (2.07 * y, growth * y * v.signum())
+        } else {
+            (0.0, 0.0)
+        };
+        let hold = rest + self.seal_friction;
         let k = self.preyield_stiffness;
         let spring = (k * e).clamp(-hold, hold);
         let slipping = (k * e).abs() >= hold && v * e > 0.0;
