@@ -117,12 +117,18 @@ impl Bingham {
 
     /// Yang's coefficient `c` [-] for flow `q` [m^3/s], viscosity `eta` [Pa s], yield stress `tau` [Pa].
     pub fn yang_coefficient(&self, q: f64, eta: f64, tau: f64) -> f64 {
+        2.07 + self.yang_growth(q, eta, tau)
+    }
+
+    /// The part of Yang's coefficient that grows with the flow, `c - 2.07 = 12 |Q| eta / (12 |Q|
+    /// eta + 0.8 w h^2 tau)` [-] (0 without flow).
+    fn yang_growth(&self, q: f64, eta: f64, tau: f64) -> f64 {
         let viscous = 12.0 * q.abs() * eta;
         let plastic = 0.8 * self.width() * self.gap * self.gap * tau;
         if viscous == 0.0 || viscous + plastic <= 0.0 {
-            return 2.07;
+            return 0.0;
         }
-        2.07 + viscous / (viscous + plastic)
+        viscous / (viscous + plastic)
     }
 
     /// Yield (plastic) force `A_p c tau Lg / h` [N] at piston speed `v` [m/s].
@@ -161,17 +167,15 @@ impl Bingham {
     /// [`Bingham::elastic_force`] at the yield stress `tau` [Pa] the current gives.
     #[inline(always)]
     pub fn elastic_force_at(&self, v: f64, e: f64, tau: f64, eta: f64) -> ElasticForce {
+        // the yield force A_p c tau Lg / h in its part at rest (c = 2.07) and the part that grows
+        // with the flow, from one evaluation of the geometry
         let (rest, flow) = if tau > 0.0 {
             let area = self.area();
             let y = tau * (area * self.pole_length / self.gap);
-            let viscous = 12.0 * (area * v).abs() * eta;
-            let plastic = 0.8 * self.width() * self.gap * self.gap * tau;
-            let growth = if viscous == 0.0 || viscous + plastic <= 0.0 {
-                0.0
-            } else {
-                viscous / (viscous + plastic)
-            };
-            (2.07 * y, growth * y * v.signum())
+            (
+                2.07 * y,
+                self.yang_growth(area * v, eta, tau) * y * v.signum(),
+            )
         } else {
             (0.0, 0.0)
         };
