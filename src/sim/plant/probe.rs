@@ -17,8 +17,7 @@ pub struct Probe {
     pub z_hull: f64,
     /// Total contact force per station `F_zi` [N] (static loads with prescribed motion).
     pub contact: [f64; MAX_WHEELS],
-    /// `(sin, cos)` of the hull pitch (with a simulated chassis; the sample computes them for a
-    /// prescribed base motion).
+    /// `(sin, cos)` of the hull pitch (simulated or prescribed).
     pub theta_sc: (f64, f64),
     /// `(sin, cos)` of the joint deviations.
     pub q_sc: [(f64, f64); 2],

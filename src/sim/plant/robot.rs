@@ -49,13 +49,14 @@ pub fn rhs(
         dy[lay.wheel..][..n].copy_from_slice(dzw);
         let ddzw = &mut dy[lay.wheel_rate..][..n];
         let contacts = &mut p.contact[..n];
-        let (a_s, a_c) = (ch.speed, dtheta * c);
+        let a_c = dtheta * c;
         for i in 0..n {
             let a = stations[i];
             let (ze, slope) = model.track.at(&model.road, x_hull + a);
             let w = statics[i];
             let contact =
-                (w + ch.k_t * (ze - zw[i] - gaps[i]) + ch.c_t * (slope * a_s - dzw[i])).max(0.0);
+                (w + ch.k_t * (ze - zw[i] - gaps[i]) + ch.c_t * (slope * ch.speed - dzw[i]))
+                    .max(0.0);
             let fs = ch.k_s * (zw[i] - z - a * s) + ch.c_s * (dzw[i] - dz - a * a_c);
             ddzw[i] = (contact - w - fs) * ch.inv_wheel_mass;
             contacts[i] = contact;
@@ -93,16 +94,17 @@ pub fn rhs(
     p.q = q;
     p.dq = dq;
     p.q_sc = q_sc;
-    p.theta_sc = sc;
 
     // --- hull accelerations, hinge A kinematics and arm accelerations ---
     let ddq = match &model.motion {
         Some(motion) => {
             p.base = motion.at(t, ch.hinge, ch.speed);
             let b = &p.base;
+            sc = b.theta.lsin_cos();
+            let acc_a = [b.ax, b.az];
             model
                 .arm
-                .accelerations(b.theta, b.dtheta, b.ddtheta, [b.ax, b.az], q, dq, tau)
+                .accelerations_sin_cos(sc, q_sc, b.dtheta, b.ddtheta, acc_a, q, dq, tau)
         }
         None => {
             let (ddz, ddtheta, ddq) = match model.coupling {
@@ -140,6 +142,7 @@ pub fn rhs(
             ddq
         }
     };
+    p.theta_sc = sc;
     p.z_hull = z;
     p.ddq = ddq;
     dy[lay.arm] = dq[0];
@@ -231,12 +234,7 @@ pub fn sample(model: &Model, state: &State, p: &Probe) -> Sample {
     let b = &p.base;
     let a = [b.x, model.hinge_height() + b.z];
     // the evaluation's sines and cosines serve both poses and the accelerations
-    let theta_sc = if model.motion.is_some() {
-        b.theta.lsin_cos()
-    } else {
-        p.theta_sc
-    };
-    let q_sc = p.q_sc;
+    let (theta_sc, q_sc) = (p.theta_sc, p.q_sc);
     let (pose, [(s1, c1), (s2, c2)]) = model.arm.pose_sin_cos(a, b.theta, p.q, theta_sc, q_sc);
     let (nominal, _) = model
         .arm
