@@ -5,48 +5,29 @@
 //! baseline in the same process is the same run without the dampers, so the ratio shows what
 //! the MR models cost; the one-way run shows what the coupled 4x4 solve costs.
 
+mod support;
+
 use criterion::{criterion_group, criterion_main, Criterion};
-use mrarm::presets;
 use mrarm::sim::integrator::{rk4_step, Scratch};
-use mrarm::sim::rhs::{rhs, Probe};
+use mrarm::sim::rhs::Probe;
 use mrarm::sim::state::MAX_STATES;
-use mrarm::sim::{run, Model, Scenario, Simulation};
+use mrarm::sim::{run, Model};
 use std::hint::black_box;
+use support::{busy_state, evaluate};
 
 fn model(overrides: &[&str]) -> Model {
     let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    let s =
-        Scenario::from_toml_with_overrides(presets::find("default").unwrap().text, "default", &o)
-            .unwrap();
-    Model::build(&s, &presets::read_data).unwrap()
-}
-
-/// The default preset's state 2.6 s in, while the front stations are on the step and the
-/// dampers work.
-fn busy_state(m: &Model) -> mrarm::sim::state::State {
-    let mut sim = Simulation::new(m.clone());
-    sim.advance(2.6, &mut |_| {}).unwrap();
-    sim.state
+    support::default_model(&o).unwrap()
 }
 
 fn parts(c: &mut Criterion) {
     let m = model(&[]);
-    let state = busy_state(&m);
+    let state = busy_state(&m).unwrap();
     let mut g = c.benchmark_group("default preset, parts");
     g.bench_function("right-hand side", |b| {
         let mut dy = [0.0; MAX_STATES];
         let mut p = Probe::default();
-        b.iter(|| {
-            rhs(
-                &m,
-                black_box(state.t),
-                black_box(&state.y),
-                state.command,
-                &mut dy,
-                &mut p,
-            );
-            black_box(dy[0])
-        })
+        b.iter(|| evaluate(&m, &state, &mut dy, &mut p))
     });
     g.bench_function("one RK4 step at the automatic dt", |b| {
         let mut sc = Scratch::default();

@@ -5,19 +5,14 @@
 //! may follow as arguments (`cargo run --release --example speed -- control.law=skyhook`).
 //! Under `valgrind --tool=callgrind` with `REPS=10` it also counts instructions.
 
-use mrarm::presets;
-use mrarm::sim::rhs::{rhs, Probe};
-use mrarm::sim::state::MAX_STATES;
-use mrarm::sim::{run, Model, Scenario, Simulation};
-use std::hint::black_box;
-use std::time::Instant;
+#[path = "../benches/support/mod.rs"]
+mod support;
 
-fn model(overrides: &[String]) -> Result<Model, String> {
-    let text = presets::find("default").ok_or("no default preset")?.text;
-    let s = Scenario::from_toml_with_overrides(text, "default", overrides)
-        .map_err(|e| e.to_string())?;
-    Model::build(&s, &presets::read_data).map_err(|e| e.to_string())
-}
+use mrarm::sim::rhs::Probe;
+use mrarm::sim::run;
+use mrarm::sim::state::MAX_STATES;
+use std::time::Instant;
+use support::{busy_state, default_model, evaluate};
 
 /// The fastest and the median of `v`.
 fn fastest_and_median(mut v: Vec<f64>) -> (f64, f64) {
@@ -26,54 +21,43 @@ fn fastest_and_median(mut v: Vec<f64>) -> (f64, f64) {
 }
 
 fn main() {
+    if let Err(e) = measure() {
+        eprintln!("error: {e}");
+        std::process::exit(2);
+    }
+}
+
+fn measure() -> Result<(), String> {
     let overrides: Vec<String> = std::env::args().skip(1).collect();
     let reps: usize = std::env::var("REPS")
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(150)
         .max(1);
-    let m = match model(&overrides) {
-        Ok(m) => m,
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::exit(2);
-        }
-    };
-    let mut sim = Simulation::new(m.clone());
-    sim.advance(2.6, &mut |_| {})
-        .unwrap_or_else(|e| panic!("{e}"));
-    let state = sim.state;
+    let m = default_model(&overrides)?;
+    let state = busy_state(&m)?;
     let (mut dy, mut p) = ([0.0; MAX_STATES], Probe::default());
     let evaluations = 5000;
     let per_evaluation: Vec<f64> = (0..2 * reps)
         .map(|_| {
             let t0 = Instant::now();
             for _ in 0..evaluations {
-                rhs(
-                    &m,
-                    black_box(state.t),
-                    black_box(&state.y),
-                    state.command,
-                    &mut dy,
-                    &mut p,
-                );
-                black_box(dy[0]);
+                evaluate(&m, &state, &mut dy, &mut p);
             }
             t0.elapsed().as_secs_f64() / evaluations as f64
         })
         .collect();
     let mut rms = 0.0;
-    let per_run: Vec<f64> = (0..reps)
-        .map(|_| {
-            let copy = m.clone();
-            let t0 = Instant::now();
-            rms = run(copy, false, &mut |_| {})
-                .unwrap_or_else(|e| panic!("{e}"))
-                .summary
-                .rms_d_c;
-            t0.elapsed().as_secs_f64()
-        })
-        .collect();
+    let mut per_run = Vec::with_capacity(reps);
+    for _ in 0..reps {
+        let copy = m.clone();
+        let t0 = Instant::now();
+        rms = run(copy, false, &mut |_| {})
+            .map_err(|e| e.to_string())?
+            .summary
+            .rms_d_c;
+        per_run.push(t0.elapsed().as_secs_f64());
+    }
     let (rhs_min, rhs_median) = fastest_and_median(per_evaluation);
     let (run_min, run_median) = fastest_and_median(per_run);
     let duration = m.scenario.sim.duration;
@@ -88,4 +72,5 @@ fn main() {
         duration / run_min,
         run_median * 1e3
     );
+    Ok(())
 }

@@ -1,0 +1,38 @@
+//! What the speed measurements share (`benches/realtime.rs` and `examples/speed.rs`, which takes
+//! this file by its path): the default preset with overrides, its busy state and one evaluation
+//! of the right-hand side there.
+
+use mrarm::presets;
+use mrarm::sim::rhs::{rhs, Probe};
+use mrarm::sim::state::{State, MAX_STATES};
+use mrarm::sim::{Model, Scenario, Simulation};
+use std::hint::black_box;
+
+/// The default preset with `KEY=VALUE` overrides, built; the error's message otherwise.
+pub fn default_model(overrides: &[String]) -> Result<Model, String> {
+    let text = presets::find("default").ok_or("no default preset")?.text;
+    let s = Scenario::from_toml_with_overrides(text, "default", overrides)
+        .map_err(|e| e.to_string())?;
+    Model::build(&s, &presets::read_data).map_err(|e| e.to_string())
+}
+
+/// The state 2.6 s in, while the default preset's front stations are on the step and the
+/// dampers work.
+pub fn busy_state(m: &Model) -> Result<State, String> {
+    let mut sim = Simulation::new(m.clone());
+    sim.advance(2.6, &mut |_| {}).map_err(|e| e.to_string())?;
+    Ok(sim.state)
+}
+
+/// One evaluation of the right-hand side at `state`, which the optimiser may not skip.
+pub fn evaluate(m: &Model, state: &State, dy: &mut [f64; MAX_STATES], p: &mut Probe) -> f64 {
+    rhs(
+        m,
+        black_box(state.t),
+        black_box(&state.y),
+        state.command,
+        dy,
+        p,
+    );
+    black_box(dy[0])
+}
