@@ -1,9 +1,11 @@
 //! The default preset's speed as the fastest of many repetitions: one right-hand side 2.6 s in
-//! (on the step) and whole 8 s runs. On a shared machine, where criterion's means move by a third
-//! between rounds, the fastest repetition is the steadiest figure to compare two builds by; run
-//! them in turns. `REPS` (default 150) sets the number of runs; overrides of the default preset
-//! may follow as arguments (`cargo run --release --example speed -- control.law=skyhook`).
-//! Under `valgrind --tool=callgrind` with `REPS=10` it also counts instructions.
+//! (on the step) and whole 8 s runs, each run with the robot's rest held (the default) and, in
+//! turn, integrated (`Model::rest_steps` off). On a shared machine, where criterion's means move
+//! by a third between rounds, the fastest repetition is the steadiest figure to compare two
+//! builds by; run them in turns. `REPS` (default 150) sets the number of runs; overrides of the
+//! default preset may follow as arguments (`cargo run --release --example speed --
+//! control.law=skyhook`). Under `valgrind --tool=callgrind` with `REPS=10` it also counts
+//! instructions.
 
 #[path = "../benches/support/mod.rs"]
 mod support;
@@ -47,30 +49,40 @@ fn measure() -> Result<(), String> {
             t0.elapsed().as_secs_f64() / evaluations as f64
         })
         .collect();
-    let mut rms = 0.0;
-    let mut per_run = Vec::with_capacity(reps);
+    // in turns with the rest held and integrated, so that the machine's noise meets both alike
+    let mut rms = [0.0; 2];
+    let mut per_run = [Vec::with_capacity(reps), Vec::with_capacity(reps)];
     for _ in 0..reps {
-        let copy = m.clone();
-        let t0 = Instant::now();
-        rms = run(copy, false, &mut |_| {})
-            .map_err(|e| e.to_string())?
-            .summary
-            .rms_d_c;
-        per_run.push(t0.elapsed().as_secs_f64());
+        for (k, hold) in [true, false].into_iter().enumerate() {
+            let mut copy = m.clone();
+            copy.rest_steps = hold;
+            let t0 = Instant::now();
+            rms[k] = run(copy, false, &mut |_| {})
+                .map_err(|e| e.to_string())?
+                .summary
+                .rms_d_c;
+            per_run[k].push(t0.elapsed().as_secs_f64());
+        }
     }
     let (rhs_min, rhs_median) = fastest_and_median(per_evaluation);
-    let (run_min, run_median) = fastest_and_median(per_run);
     let duration = m.scenario.sim.duration;
     println!(
         "right-hand side: fastest {:.1} ns, median {:.1} ns",
         rhs_min * 1e9,
         rhs_median * 1e9
     );
-    println!(
-        "{duration} s run: fastest {:.3} ms ({:.0}x real time), median {:.3} ms, over {reps} runs; rms_dC {rms:.9e} m",
-        run_min * 1e3,
-        duration / run_min,
-        run_median * 1e3
-    );
+    let [held, integrated] = per_run;
+    for (label, times, rms) in [
+        ("", held, rms[0]),
+        (", the rest integrated", integrated, rms[1]),
+    ] {
+        let (run_min, run_median) = fastest_and_median(times);
+        println!(
+            "{duration} s run{label}: fastest {:.3} ms ({:.0}x real time), median {:.3} ms, over {reps} runs; rms_dC {rms:.9e} m",
+            run_min * 1e3,
+            duration / run_min,
+            run_median * 1e3
+        );
+    }
     Ok(())
 }

@@ -73,6 +73,27 @@ pub fn rk4_finish(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
     state.t += h;
 }
 
+/// Largest rate of change of any state component [its unit per second: m/s, m/s^2, A/s, K/s,
+/// W, ...] at which a state counts as at rest. A robot standing at its static equilibrium
+/// changes at about 1e-14, rounding noise; the smallest motion the outputs resolve has rates near
+/// 1e-7. The control laws read joint rates below the same figure as rest
+/// ([`crate::sim::control::laws::REST_RATE`]).
+///
+/// A state at rest whose plant's input is level over the next step holds through it
+/// ([`crate::sim::run::Simulation::advance`]): RK4 would only carry the noise into motions of
+/// about `h * REST_LEVEL`, which no output resolves, for four evaluations. (A forward-Euler step
+/// `y + h k1` is no substitute: on the dampers' pre-yield oscillation, at `omega h = 0.77` with
+/// the 2 ms step, it grows the noise by a quarter per step until the state leaves the rest.)
+pub const REST_LEVEL: f64 = 1e-12;
+
+impl Scratch {
+    /// Whether the first stage, the rates at the step's start, shows the first `n` components
+    /// of the state at rest ([`REST_LEVEL`]).
+    pub fn at_rest(&self, n: usize) -> bool {
+        self.k[0][..n].iter().all(|r| r.abs() <= REST_LEVEL)
+    }
+}
+
 /// A right-hand side `f(t, y, dy)` that writes `y'` into `dy`.
 pub type Derivative<'a, const N: usize> = dyn FnMut(f64, &[f64; N], &mut [f64; N]) + 'a;
 

@@ -1,5 +1,6 @@
 //! The driver every front end shares: steps the model with controller samples and output
-//! samples falling exactly on step boundaries, and checks that the state stays finite. A
+//! samples falling exactly on step boundaries, holds a state at rest on level road
+//! ([`crate::sim::integrator::REST_LEVEL`]), and checks that the state stays finite. A
 //! constant law whose currents are commanded already is not sampled at all
 //! ([`crate::sim::control::Controller::holds`]): its samples would only cut the steps.
 
@@ -35,6 +36,7 @@ pub struct Simulation {
     scratch: Scratch,
     outputs_done: u64,
     memory: Memory,
+    rest_steps: u64,
 }
 
 impl Simulation {
@@ -49,6 +51,7 @@ impl Simulation {
             scratch: Scratch::default(),
             outputs_done: 0,
             memory,
+            rest_steps: 0,
         }
     }
 
@@ -61,6 +64,12 @@ impl Simulation {
     /// Simulated time [s].
     pub fn time(&self) -> f64 {
         self.state.t
+    }
+
+    /// Steps through which the state held at rest so far
+    /// ([`crate::sim::integrator::REST_LEVEL`]).
+    pub fn rest_steps(&self) -> u64 {
+        self.rest_steps
     }
 
     /// Output sample of the current state.
@@ -127,7 +136,15 @@ impl Simulation {
             } else {
                 t + dt
             };
-            rk4_finish(model, &mut self.state, target - t, &mut self.scratch);
+            if model.rest_steps
+                && self.scratch.at_rest(model.layout.len)
+                && model.plant.input_level(model, t, target)
+            {
+                // at rest on level road the state holds (integrator::REST_LEVEL)
+                self.rest_steps += 1;
+            } else {
+                rk4_finish(model, &mut self.state, target - t, &mut self.scratch);
+            }
             self.state.t = target;
             check_state(model, &self.state)?;
         }

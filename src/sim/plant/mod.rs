@@ -143,6 +143,25 @@ impl Plant {
         }
     }
 
+    /// Whether the plant's input is the same at every instant of `[t0, t1]` [s]: each contact
+    /// on exactly level road throughout
+    /// ([`crate::sim::road::track_pad::TrackPad::level_between`]); never with a prescribed
+    /// base motion.
+    pub fn input_level(&self, model: &Model, t0: f64, t1: f64) -> bool {
+        let level = |x0: f64, speed: f64| {
+            model
+                .track
+                .level_between(&model.road, x0 + speed * t0, x0 + speed * t1)
+        };
+        match self {
+            Plant::Robot => {
+                let speed = model.chassis.speed;
+                model.motion.is_none() && model.chassis.stations.iter().all(|&a| level(a, speed))
+            }
+            Plant::QuarterCar(qc) => level(0.0, qc.speed),
+        }
+    }
+
     /// Fastest oscillation [rad/s] and decay [1/s] of the plant's own linear parts (the wheels).
     pub fn fastest_rates(&self, model: &Model) -> (f64, f64) {
         match self {

@@ -64,6 +64,9 @@ pub struct Model {
     pub dt: f64,
     /// Whether the step also follows the dampers' local rates (automatic step, `sim.dt` unset).
     pub adaptive: bool,
+    /// Whether a state at rest on level road holds through its steps without integrating them
+    /// ([`crate::sim::integrator::REST_LEVEL`]); on unless switched off by hand, for comparing.
+    pub rest_steps: bool,
     /// Output sample period [s].
     pub output_period: f64,
     /// The controller.
@@ -111,6 +114,7 @@ impl Model {
             coupling: s.sim.coupling_for(c.motion.is_some()),
             dt: DEFAULT_DT,
             adaptive: s.sim.dt.is_none(),
+            rest_steps: true,
             output_period: 1.0 / s.sim.output_rate,
             controller: Controller::from_config(&s.control),
             cg_height: c.cg_height,

@@ -195,6 +195,25 @@ impl Road {
             Road::Grid(g) => (g.lookup(&g.envelope, x), g.lookup(&g.slope, x)),
         }
     }
+
+    /// Whether the envelope of a wheel of radius `r` [m] is exactly flat at zero for every
+    /// centre in `[x0, x1]` [m]: no protrusion within the wheel's reach, or every node of the
+    /// tabulated envelope and slope that the interpolation reads there at zero.
+    pub fn flat_between(&self, x0: f64, x1: f64, r: f64) -> bool {
+        if x0.is_nan() || x1.is_nan() || x0 > x1 {
+            return false;
+        }
+        match self {
+            Road::Rects(rs) => rs.iter().all(|q| q.x1 + r < x0 || q.x0 - r > x1),
+            Road::Grid(g) => {
+                let last = g.envelope.len() - 1;
+                let node = |x: f64| (((x - g.x_lo) / g.dx).max(0.0).floor() as usize).min(last);
+                let nodes = node(x0)..=(node(x1) + 1).min(last);
+                g.envelope[nodes.clone()].iter().all(|&z| z == 0.0)
+                    && g.slope[nodes].iter().all(|&m| m == 0.0)
+            }
+        }
+    }
 }
 
 impl Grid {

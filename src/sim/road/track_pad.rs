@@ -149,6 +149,38 @@ impl TrackPad {
         (z, m * self.inv_dx)
     }
 
+    /// Whether a station centred anywhere in `[x0, x1]` [m] feels the road exactly level: the
+    /// same height with zero slope from every panel it crosses (or the held end beyond the
+    /// table), or, for the rigid wheel, no protrusion within its reach. A tilted or curved
+    /// stretch, however slight, is not level.
+    pub fn level_between(&self, road: &Road, x0: f64, x1: f64) -> bool {
+        if self.length <= 0.0 {
+            return road.flat_between(x0, x1, self.radius);
+        }
+        let (s0, s1) = (
+            (x0 - self.x_lo) * self.inv_dx,
+            (x1 - self.x_lo) * self.inv_dx,
+        );
+        if s0.is_nan() || s1.is_nan() || s0 > s1 || self.panels.is_empty() {
+            return false;
+        }
+        let last = self.panels.len() - 1;
+        // the panels' range that [s0, s1] reaches, and the ends it reaches beyond them
+        let index = |s: f64| (s.max(0.0) as i64 as usize).min(last);
+        let mut heights = self.panels[index(s0)..=index(s1)]
+            .iter()
+            .map(|&[c0, c1, c2, c3]| (c1 == 0.0 && c2 == 0.0 && c3 == 0.0).then_some(c0));
+        let ends = [
+            (s0 <= 0.0, self.ends[0]),
+            (s1 >= last as f64 + 1.0, self.ends[1]),
+        ]
+        .into_iter()
+        .filter(|&(reached, _)| reached)
+        .map(|(_, [z, m])| (m == 0.0).then_some(z));
+        let first = heights.next().flatten();
+        first.is_some() && heights.chain(ends).all(|z| z == first)
+    }
+
     /// The rigid wheel's envelope, out of line: the table's evaluation is inlined into the
     /// right-hand side's loop over the stations.
     #[inline(never)]
