@@ -188,3 +188,44 @@ fn the_road_frf_sees_the_pad_as_a_moving_average() {
     );
     assert!((sim.magnitude / lin_rigid.magnitude - 1.0).abs() > 0.1);
 }
+
+#[test]
+fn the_pad_profile_holds_along_the_whole_road_and_is_exactly_flat_out_of_reach() {
+    // three steps a metre apart: the table holds the stretches within the pads' reach of each
+    let t = Terrain {
+        profile: ProfileKind::Steps,
+        height: 0.05,
+        length: 0.2,
+        start: 1.0,
+        count: 3,
+        spacing: 1.0,
+        ..Terrain::default()
+    };
+    let road = Road::build(
+        &t,
+        (R, "chassis.wheel_radius"),
+        -1.0,
+        6.0,
+        &|_| unreachable!(),
+    )
+    .unwrap();
+    let l = 0.10;
+    let p = pad(&road, l);
+    let reach = R + 0.5 * l;
+    let near = |x: f64| {
+        (0..3).any(|k| {
+            let x0 = 1.0 + k as f64;
+            x > x0 - reach && x < x0 + 0.2 + reach
+        })
+    };
+    for i in 0..=1600 {
+        let x = -2.0 + i as f64 * 0.005;
+        let (z, slope) = p.at(&road, x);
+        if near(x) || (i % 10 == 0 && (-1.0..=6.0).contains(&x)) {
+            let want = simpson_average(&road, x, l);
+            assert!((z - want).abs() < 2e-6, "x = {x}: {z} against {want}");
+        } else if !near(x) {
+            assert_eq!((z, slope), (0.0, 0.0), "x = {x}");
+        }
+    }
+}

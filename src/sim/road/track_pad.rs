@@ -37,6 +37,8 @@ pub struct TrackPad {
     /// Largest contact slope along the road [-], sampled on the table's nodes.
     pub max_slope: f64,
     x_lo: f64,
+    /// Index of the first tabulated node (the nodes before it, on flat road, are exactly zero).
+    first: usize,
     dx: f64,
     /// `1 / dx` [1/m]: evaluations multiply rather than divide.
     inv_dx: f64,
@@ -96,16 +98,21 @@ impl TrackPad {
                 length: pad,
                 max_slope: steepest(&mut (0..n).map(|i| at(i).1)),
                 x_lo: lo,
+                first: 0,
                 dx,
                 inv_dx: 1.0 / dx,
                 panels: Vec::new(),
                 ends: [[0.0; 2]; 2],
             });
         }
+        // on rectangular protrusions, only the stretch within the pads' reach of one is
+        // tabulated, at the same nodes: the rest is exactly zero, the value held beyond the table
+        let (first, n) = tabulated(road, r, lo, dx, n, half as usize);
+        let at = |i: usize| road.envelope(lo + (first + i) as f64 * dx, r);
         let envelope: Vec<(f64, f64)> = (0..n).map(at).collect();
         // each panel's integral by Simpson's rule, with the envelope at its midpoint
         let mid: Vec<f64> = (0..n.saturating_sub(1))
-            .map(|i| road.envelope(lo + (i as f64 + 0.5) * dx, r).0)
+            .map(|i| road.envelope(lo + ((first + i) as f64 + 0.5) * dx, r).0)
             .collect();
         let (height, slope) = average(&envelope, &mid, half as usize, dx);
         let nodes: Vec<[f64; 2]> = height
@@ -118,6 +125,7 @@ impl TrackPad {
             length: pad,
             max_slope: steepest(&mut slope.iter().copied()),
             x_lo: lo,
+            first,
             dx,
             inv_dx: 1.0 / dx,
             panels: nodes.windows(2).map(|w| hermite(w[0], w[1])).collect(),
@@ -137,7 +145,7 @@ impl TrackPad {
             // s > 0: truncation is the floor (and needs no call to libm's floor); the signed
             // conversion is the processor's own, the unsigned one needs a range fix-up
             let i = s as i64 as usize;
-            if let Some(&[c0, c1, c2, c3]) = self.panels.get(i) {
+            if let Some(&[c0, c1, c2, c3]) = self.panels.get(i.wrapping_sub(self.first)) {
                 let f = s - i as f64;
                 let z = c0 + f * (c1 + f * (c2 + f * c3));
                 let dz = c1 + f * (2.0 * c2 + f * (3.0 * c3));
@@ -145,7 +153,7 @@ impl TrackPad {
             }
         }
         // beyond the table (or NaN) the nearest end holds
-        let [z, m] = self.ends[usize::from(s > 0.0)];
+        let [z, m] = self.ends[usize::from(s > self.first as f64)];
         (z, m * self.inv_dx)
     }
 
@@ -165,20 +173,19 @@ impl TrackPad {
             return false;
         }
         let last = self.panels.len() - 1;
-        // the panels' range that [s0, s1] reaches, and the ends it reaches beyond them
-        let index = |s: f64| (s.max(0.0) as i64 as usize).min(last);
-        let mut heights = self.panels[index(s0)..=index(s1)]
-            .iter()
-            .map(|&[c0, c1, c2, c3]| (c1 == 0.0 && c2 == 0.0 && c3 == 0.0).then_some(c0));
-        let ends = [
-            (s0 <= 0.0, self.ends[0]),
-            (s1 >= last as f64 + 1.0, self.ends[1]),
-        ]
-        .into_iter()
-        .filter(|&(reached, _)| reached)
-        .map(|(_, [z, m])| (m == 0.0).then_some(z));
-        let first = heights.next().flatten();
-        first.is_some() && heights.chain(ends).all(|z| z == first)
+        let index = |s: f64| {
+            (s.max(0.0) as i64 as usize)
+                .saturating_sub(self.first)
+                .min(last)
+        };
+        // the panels that [s0, s1] reaches, then the ends it reaches beyond them
+        let height = self.panels[index(s0)][0];
+        let flat =
+            |&[c0, c1, c2, c3]: &[f64; 4]| c0 == height && c1 == 0.0 && c2 == 0.0 && c3 == 0.0;
+        let held = |[z, m]: [f64; 2]| z == height && m == 0.0;
+        self.panels[index(s0)..=index(s1)].iter().all(flat)
+            && (s0 > self.first as f64 || held(self.ends[0]))
+            && (s1 < (self.first + last + 1) as f64 || held(self.ends[1]))
     }
 
     /// The rigid wheel's envelope, out of line: the table's evaluation is inlined into the
@@ -187,6 +194,32 @@ impl TrackPad {
     fn rigid(&self, road: &Road, x: f64) -> (f64, f64) {
         road.envelope(x, self.radius)
     }
+}
+
+/// The first of the table's `n` nodes (from `lo`, `dx` apart) worth tabulating and how many:
+/// on rectangular protrusions, those within reach of one (the wheel's radius, then twice the
+/// pad's half of `half` nodes, for the moving average and its held ends, and two more), since
+/// the envelope, its integral's increments and so every average beyond are exactly zero; on a
+/// tabulated road, all of them.
+fn tabulated(road: &Road, r: f64, lo: f64, dx: f64, n: usize, half: usize) -> (usize, usize) {
+    let Road::Rects(rects) = road else {
+        return (0, n);
+    };
+    if rects.is_empty() {
+        return (0, n.min(2));
+    }
+    let reach_lo = rects.iter().map(|q| q.x0).fold(f64::INFINITY, f64::min) - r;
+    let reach_hi = rects.iter().map(|q| q.x1).fold(f64::NEG_INFINITY, f64::max) + r;
+    let node = |x: f64| ((x - lo) / dx).floor().clamp(0.0, (n - 1) as f64) as usize;
+    let margin = 2 * half + 2;
+    let first = node(reach_lo)
+        .saturating_sub(margin)
+        .min(n.saturating_sub(2));
+    let last = (node(reach_hi) + 1 + margin).min(n - 1);
+    (
+        first,
+        (last + 1).saturating_sub(first).max(2).min(n - first),
+    )
 }
 
 /// The coefficients in the fraction `f` of the cubic Hermite interpolant between nodes `a` and `b`,
