@@ -272,3 +272,55 @@ fn no_key_is_spelled_outside_the_registry() {
         "keys spelled outside the registry: {found:?}"
     );
 }
+
+#[test]
+fn overrides_of_a_parsed_scenario_agree_with_overrides_of_its_text() {
+    use mrarm::presets;
+    let sets: [&[&str]; 5] = [
+        &[],
+        &["terrain.height=0.04", "control.current1=1.5"],
+        &["damper1.model=viscous", "damper1.damping=450"],
+        &[
+            "damper2.model=bouc-wen",
+            "control.law=skyhook",
+            "sim.coupling=one-way",
+        ],
+        &[
+            "terrain.profile=steps",
+            "terrain.count=3",
+            "name=\"renamed\"",
+        ],
+    ];
+    for p in presets::PRESETS {
+        let text = p.text;
+        let parsed = Scenario::from_toml_str(text, p.name).unwrap();
+        for set in sets {
+            let o: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+            if p.name == "quarter-car" && set.iter().any(|s| s.starts_with("damper")) {
+                continue;
+            }
+            let via_text = Scenario::from_toml_with_overrides(text, p.name, &o);
+            let via_values = parsed.with_overrides(&o);
+            match (via_text, via_values) {
+                (Ok(a), Ok(b)) => assert_eq!(a, b, "{} {set:?}", p.name),
+                (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{}", p.name),
+                (a, b) => panic!("{} {set:?}: {a:?} against {b:?}", p.name),
+            }
+        }
+    }
+    // a table the file leaves out keeps its own defaults under an override of one of its keys
+    // (the damper at B stays at B's mount, not at the damper at A's)
+    let text = presets::find("full-current").unwrap().text;
+    assert!(!text.contains("[damper2]"));
+    let o = vec!["damper2.model=viscous".to_string()];
+    let s = Scenario::from_toml_with_overrides(text, "full-current", &o).unwrap();
+    assert_eq!(s.damper2.mount, DamperConfig::damper2_default().mount);
+    assert_eq!(s.damper2.model(), DamperModel::Viscous);
+    // a wrong override is refused alike
+    let bad = ["arm.c1=-1".to_string()];
+    let e = Scenario::default()
+        .with_overrides(&bad)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("arm.c1") && e.contains("-1"), "{e}");
+}

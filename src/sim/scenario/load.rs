@@ -23,28 +23,34 @@ impl Scenario {
             file: file.to_string(),
             message: e.to_string().trim_end().to_string(),
         };
-        // Parse straight into the typed struct first: its errors carry line numbers.
+        // Parse straight into the typed struct first: its errors carry line numbers, and its
+        // tables are whole (a table the file leaves out, such as [damper2], takes its own
+        // defaults), so the overrides change the scenario the file describes.
         let direct: Scenario = toml::from_str(text).map_err(parse_err)?;
-        let scenario = if overrides.is_empty() {
-            direct
-        } else {
-            let mut table: toml::Table = toml::from_str(text).map_err(parse_err)?;
-            for o in overrides {
-                apply_override(&mut table, o)?;
-            }
+        if overrides.is_empty() {
+            validate(&direct)?;
+            return Ok(direct);
+        }
+        direct.with_overrides(overrides)
+    }
+
+    /// Applies overrides to an already parsed scenario (used by the apps and by sweeps), on its
+    /// table of values: what writing it as TOML and reading that back gives, without the text.
+    pub fn with_overrides(&self, overrides: &[String]) -> SimResult<Scenario> {
+        let mut table = toml::Table::try_from(self).map_err(|e| SimError::Override {
+            given: overrides.join(" "),
+            reason: format!("the scenario has no TOML form: {e}"),
+        })?;
+        for o in overrides {
+            apply_override(&mut table, o)?;
+        }
+        let scenario =
             Scenario::deserialize(toml::Value::Table(table)).map_err(|e| SimError::Override {
                 given: overrides.join(" "),
                 reason: e.to_string().trim_end().to_string(),
-            })?
-        };
+            })?;
         validate(&scenario)?;
         Ok(scenario)
-    }
-
-    /// Applies overrides to an already parsed scenario (used by the apps and by sweeps).
-    pub fn with_overrides(&self, overrides: &[String]) -> SimResult<Scenario> {
-        let text = self.to_toml();
-        Self::from_toml_with_overrides(&text, "scenario", overrides)
     }
 
     /// Writes the scenario as TOML; reading the text back gives an equal scenario.
