@@ -165,3 +165,26 @@ fn the_track_pad_is_level_only_where_the_step_is_out_of_its_reach() {
     assert!(!rigid.level_between(&road, 1.0, 0.5));
     assert!(!rigid.level_between(&road, f64::NAN, 0.5));
 }
+
+#[test]
+fn a_held_evaluation_moved_along_the_road_is_a_fresh_one() {
+    use mrarm::sim::rhs::{rhs, Probe};
+    use mrarm::sim::state::MAX_STATES;
+    for preset in ["default", "quarter-car", "full-current"] {
+        let m = preset_model(preset, &[]);
+        let y = m.initial_state();
+        let eval = |t: f64| {
+            let (mut dy, mut p) = ([0.0; MAX_STATES], Probe::default());
+            rhs(&m, t, &y.y, y.command, &mut dy, &mut p);
+            (dy, p)
+        };
+        let (dy0, mut p0) = eval(0.25);
+        for t in [0.5, 1.0, 1.5] {
+            assert!(m.plant.input_level(&m, 0.25, t), "{preset}");
+            let (dy, p) = eval(t);
+            assert_eq!(dy, dy0, "{preset} at {t} s");
+            m.plant.probe_moved_to(&m, t, &mut p0);
+            assert_eq!(p0, p, "{preset} at {t} s");
+        }
+    }
+}

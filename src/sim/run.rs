@@ -84,10 +84,20 @@ impl Simulation {
         let t_out = model.output_period;
         let t_ctrl = model.controller.period;
         let eps = 1e-9 * t_out.min(t_ctrl).min(model.dt);
+        // the state may have been set by hand since the last call: the first step evaluates it
+        let mut held = false;
         loop {
             let t = self.state.t;
-            // one evaluation at the step's start serves the outputs, the sensors and RK4's first stage
-            first_stage(model, &self.state, &mut self.scratch);
+            if held {
+                // held at rest on level road: the last evaluation stands, but for where it is
+                model
+                    .plant
+                    .probe_moved_to(model, t, &mut self.scratch.probe);
+            } else {
+                // one evaluation at the step's start serves the outputs, the sensors and RK4's
+                // first stage
+                first_stage(model, &self.state, &mut self.scratch);
+            }
             let mut next_out = self.outputs_done as f64 * t_out;
             while next_out <= t + eps {
                 on_sample(&Sample::from_probe(model, &self.state, &self.scratch.probe));
@@ -142,8 +152,10 @@ impl Simulation {
             {
                 // at rest on level road the state holds (integrator::REST_LEVEL)
                 self.rest_steps += 1;
+                held = true;
             } else {
                 rk4_finish(model, &mut self.state, target - t, &mut self.scratch);
+                held = false;
             }
             self.state.t = target;
             check_state(model, &self.state)?;

@@ -162,6 +162,16 @@ impl Plant {
         }
     }
 
+    /// Moves the evaluation `p` of a state held at rest on level road ([`Plant::input_level`])
+    /// to time `t` [s]: what a fresh evaluation there gives, since only where the plant is along
+    /// the road has changed (the rates and every force are the same).
+    pub fn probe_moved_to(&self, model: &Model, t: f64, p: &mut Probe) {
+        match self {
+            Plant::Robot => robot::probe_moved_to(model, t, p),
+            Plant::QuarterCar(qc) => quarter_car::probe_moved_to(qc, t, p),
+        }
+    }
+
     /// Fastest oscillation [rad/s] and decay [1/s] of the plant's own linear parts (the wheels).
     pub fn fastest_rates(&self, model: &Model) -> (f64, f64) {
         match self {

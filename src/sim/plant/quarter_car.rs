@@ -60,6 +60,14 @@ pub fn rhs(
     };
 }
 
+/// The evaluation `p` of a state held at rest on level road, moved to time `t` [s]: the wheel's
+/// world x, as [`rhs`] writes it.
+pub fn probe_moved_to(qc: &QuarterCarModel, t: f64, p: &mut Probe) {
+    let x = qc.speed * t;
+    p.x_hull = x;
+    p.base.x = x;
+}
+
 /// Fastest oscillation [rad/s] of the wheel hop `sqrt((k + k_t) / m_u)`; no decay of its own.
 pub fn fastest_rates(qc: &QuarterCarModel) -> (f64, f64) {
     (((qc.k + qc.k_t) / qc.m_u).sqrt(), 0.0)

@@ -151,6 +151,15 @@ pub fn rhs(
     dy[lay.arm + 3] = ddq[1];
 }
 
+/// The evaluation `p` of a state held at rest on level road, moved to time `t` [s]: the hull's
+/// and hinge A's world x, as [`rhs`] writes them.
+pub fn probe_moved_to(model: &Model, t: f64, p: &mut Probe) {
+    let [ax, az] = model.chassis.hinge;
+    let (s, c) = p.theta_sc;
+    p.x_hull = model.chassis.speed * t;
+    p.base.x = p.x_hull + ax * c - az * s;
+}
+
 /// World acceleration of hinge A at hull-frame offset `(ax, az)` for hull heave acceleration
 /// `ddz`, `(sin, cos)` of the pitch and its rates (the hull moves forward at constant speed).
 pub fn hinge_acceleration(
