@@ -274,37 +274,41 @@ fn no_key_is_spelled_outside_the_registry() {
 }
 
 #[test]
-fn overrides_of_a_parsed_scenario_agree_with_overrides_of_its_text() {
+fn an_override_of_a_parsed_scenario_changes_its_key_and_no_other() {
     use mrarm::presets;
-    let sets: [&[&str]; 5] = [
-        &[],
-        &["terrain.height=0.04", "control.current1=1.5"],
-        &["damper1.model=viscous", "damper1.damping=450"],
+    let sets: [&[(&str, &str)]; 3] = [
+        &[("terrain.height", "0.04"), ("control.current1", "1.5")],
         &[
-            "damper2.model=bouc-wen",
-            "control.law=skyhook",
-            "sim.coupling=one-way",
+            ("arm.c2", "2500.0"),
+            ("sim.duration", "3.0"),
+            ("name", "\"renamed\""),
         ],
         &[
-            "terrain.profile=steps",
-            "terrain.count=3",
-            "name=\"renamed\"",
+            ("chassis.wheel_x", "[-0.4, 0.0, 0.4]"),
+            ("control.law", "\"skyhook\""),
         ],
     ];
+    let flat = |s: &Scenario| {
+        let mut out = Vec::new();
+        flatten("", &toml::from_str(&s.to_toml()).unwrap(), &mut out);
+        out.into_iter()
+            .collect::<std::collections::BTreeMap<_, _>>()
+    };
     for p in presets::PRESETS {
-        let text = p.text;
-        let parsed = Scenario::from_toml_str(text, p.name).unwrap();
+        let parsed = Scenario::from_toml_str(p.text, p.name).unwrap();
+        let before = flat(&parsed);
         for set in sets {
-            let o: Vec<String> = set.iter().map(|s| s.to_string()).collect();
-            if p.name == "quarter-car" && set.iter().any(|s| s.starts_with("damper")) {
-                continue;
-            }
-            let via_text = Scenario::from_toml_with_overrides(text, p.name, &o);
-            let via_values = parsed.with_overrides(&o);
-            match (via_text, via_values) {
-                (Ok(a), Ok(b)) => assert_eq!(a, b, "{} {set:?}", p.name),
-                (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{}", p.name),
-                (a, b) => panic!("{} {set:?}: {a:?} against {b:?}", p.name),
+            let o: Vec<String> = set.iter().map(|(k, v)| format!("{k}={v}")).collect();
+            let after = flat(&parsed.with_overrides(&o).unwrap());
+            assert_eq!(after.len(), before.len(), "{} {o:?}", p.name);
+            for (key, value) in &after {
+                match set.iter().find(|(k, _)| k == key) {
+                    Some((_, v)) => {
+                        let want: toml::Table = toml::from_str(&format!("v = {v}")).unwrap();
+                        assert_eq!(value, &want["v"], "{} {key}", p.name);
+                    }
+                    None => assert_eq!(Some(value), before.get(key), "{} {key}", p.name),
+                }
             }
         }
     }
@@ -316,6 +320,20 @@ fn overrides_of_a_parsed_scenario_agree_with_overrides_of_its_text() {
     let s = Scenario::from_toml_with_overrides(text, "full-current", &o).unwrap();
     assert_eq!(s.damper2.mount, DamperConfig::damper2_default().mount);
     assert_eq!(s.damper2.model(), DamperModel::Viscous);
+    // and the two-mass oscillator's damper table, left out of a robot's file, keeps its viscous
+    // default under an override of its damping
+    let o = vec![
+        "model=quarter-car".to_string(),
+        "quarter_car.damper.damping=900".to_string(),
+    ];
+    let s = Scenario::from_toml_with_overrides(text, "full-current", &o).unwrap();
+    assert_eq!(s.quarter_car.damper.model(), DamperModel::Viscous);
+    assert_eq!(
+        registry::find("quarter_car.damper.damping")
+            .unwrap()
+            .get(&s),
+        Some(900.0)
+    );
     // a wrong override is refused alike
     let bad = ["arm.c1=-1".to_string()];
     let e = Scenario::default()
