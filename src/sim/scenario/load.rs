@@ -37,18 +37,17 @@ impl Scenario {
     /// Applies overrides to an already parsed scenario (used by the apps and by sweeps), on its
     /// table of values: what writing it as TOML and reading that back gives, without the text.
     pub fn with_overrides(&self, overrides: &[String]) -> SimResult<Scenario> {
-        let mut table = toml::Table::try_from(self).map_err(|e| SimError::Override {
+        let err = |reason: String| SimError::Override {
             given: overrides.join(" "),
-            reason: format!("the scenario has no TOML form: {e}"),
-        })?;
+            reason,
+        };
+        let mut table = toml::Table::try_from(self)
+            .map_err(|e| err(format!("the scenario has no TOML form: {e}")))?;
         for o in overrides {
             apply_override(&mut table, o)?;
         }
-        let scenario =
-            Scenario::deserialize(toml::Value::Table(table)).map_err(|e| SimError::Override {
-                given: overrides.join(" "),
-                reason: e.to_string().trim_end().to_string(),
-            })?;
+        let scenario = Scenario::deserialize(toml::Value::Table(table))
+            .map_err(|e| err(e.to_string().trim_end().to_string()))?;
         validate(&scenario)?;
         Ok(scenario)
     }
