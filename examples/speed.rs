@@ -1,6 +1,6 @@
 //! The default preset's speed as the fastest of many repetitions: one right-hand side 2.6 s in
 //! (on the step) and whole 8 s runs, each run with the robot's rest held (the default) and, in
-//! turn, integrated (`Model::rest_steps` off). On a shared machine, where criterion's means move
+//! turn, integrated (`Model::hold_rest` off). On a shared machine, where criterion's means move
 //! by a third between rounds, the fastest repetition is the steadiest figure to compare two
 //! builds by; run them in turns. `REPS` (default 150) sets the number of runs; overrides of the
 //! default preset may follow as arguments (`cargo run --release --example speed --
@@ -55,7 +55,7 @@ fn measure() -> Result<(), String> {
     for _ in 0..reps {
         for (k, hold) in [true, false].into_iter().enumerate() {
             let mut copy = m.clone();
-            copy.rest_steps = hold;
+            copy.hold_rest = hold;
             let t0 = Instant::now();
             rms[k] = run(copy, false, &mut |_| {})
                 .map_err(|e| e.to_string())?

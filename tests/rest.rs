@@ -12,7 +12,7 @@ use mrarm::sim::{Model, Simulation};
 /// the number of steps held.
 fn held_and_integrated(model: &Model) -> u64 {
     let mut integrated = model.clone();
-    integrated.rest_steps = false;
+    integrated.hold_rest = false;
     let a = run(model.clone(), true, &mut |_| {}).expect("runs");
     let b = run(integrated, true, &mut |_| {}).expect("runs");
     let columns = model.plant.columns(model);

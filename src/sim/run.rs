@@ -146,7 +146,7 @@ impl Simulation {
             } else {
                 t + dt
             };
-            if model.rest_steps
+            if model.hold_rest
                 && self.scratch.at_rest(model.layout.len)
                 && model.plant.input_level(model, t, target)
             {

@@ -66,7 +66,7 @@ pub struct Model {
     pub adaptive: bool,
     /// Whether a state at rest on level road holds through its steps without integrating them
     /// ([`crate::sim::integrator::REST_LEVEL`]); on unless switched off by hand, for comparing.
-    pub rest_steps: bool,
+    pub hold_rest: bool,
     /// Output sample period [s].
     pub output_period: f64,
     /// The controller.
@@ -114,7 +114,7 @@ impl Model {
             coupling: s.sim.coupling_for(c.motion.is_some()),
             dt: DEFAULT_DT,
             adaptive: s.sim.dt.is_none(),
-            rest_steps: true,
+            hold_rest: true,
             output_period: 1.0 / s.sim.output_rate,
             controller: Controller::from_config(&s.control),
             cg_height: c.cg_height,

@@ -129,7 +129,7 @@ pub fn rhs(
             let (s, c) = sc;
             let acc = hinge_acceleration(ax, az, sc, dtheta, ddz, ddtheta);
             p.base = BaseMotion {
-                x: p.x_hull + ax * c - az * s,
+                x: hinge_x(ch.hinge, p.x_hull, sc),
                 z: z + ax * s + az * (c - 1.0),
                 vx: ch.speed - dtheta * (ax * s + az * c),
                 vz: dz + dtheta * (ax * c - az * s),
@@ -154,10 +154,14 @@ pub fn rhs(
 /// The evaluation `p` of a state held at rest on level road, moved to time `t` [s]: the hull's
 /// and hinge A's world x, as [`rhs`] writes them.
 pub fn probe_moved_to(model: &Model, t: f64, p: &mut Probe) {
-    let [ax, az] = model.chassis.hinge;
-    let (s, c) = p.theta_sc;
     p.x_hull = model.chassis.speed * t;
-    p.base.x = p.x_hull + ax * c - az * s;
+    p.base.x = hinge_x(model.chassis.hinge, p.x_hull, p.theta_sc);
+}
+
+/// World x [m] of hinge A at hull-frame offset `(ax, az)` for the hull's CG at world x
+/// `x_hull` and `(sin, cos)` of its pitch.
+fn hinge_x([ax, az]: [f64; 2], x_hull: f64, (s, c): (f64, f64)) -> f64 {
+    x_hull + ax * c - az * s
 }
 
 /// World acceleration of hinge A at hull-frame offset `(ax, az)` for hull heave acceleration
