@@ -26,10 +26,16 @@ pub const MAX_PITCH: f64 = 0.5;
 /// at about 1 rad/s); faster is an integration blowing up ([`SimError::Diverged`]).
 pub const MAX_TIPPING_RATE: f64 = 10.0;
 
+/// Span of time [s] over which the driver checks at once that the plant's input stays level
+/// ([`crate::sim::plant::Plant::input_level`]): the steps of a held rest inside it skip the check,
+/// which reads every panel under every station. Any part of a level span is level, so the steps
+/// held are the same as with a check of each step's own span.
+pub const LEVEL_LOOKAHEAD: f64 = 0.1;
+
 /// A model, its state and the driver's bookkeeping.
 #[derive(Clone, Debug)]
 pub struct Simulation {
-    /// The model.
+    /// The model (a changed model needs a new simulation: the driver's bookkeeping reads it).
     pub model: Model,
     /// The state.
     pub state: State,
@@ -37,6 +43,11 @@ pub struct Simulation {
     outputs_done: u64,
     memory: Memory,
     rest_steps: u64,
+    /// A span of time [s] over which the plant's input was found level (empty at first).
+    level: [f64; 2],
+    /// No wider span is looked for before this time [s] once a look ahead found the input not
+    /// level (near a protrusion every step then checks its own span only).
+    level_retry: f64,
 }
 
 impl Simulation {
@@ -52,7 +63,27 @@ impl Simulation {
             outputs_done: 0,
             memory,
             rest_steps: 0,
+            level: [f64::INFINITY, f64::NEG_INFINITY],
+            level_retry: f64::NEG_INFINITY,
         }
+    }
+
+    /// Whether the plant's input is level over `[t0, t1]` [s], looking [`LEVEL_LOOKAHEAD`] ahead
+    /// where that may spare the next steps their checks.
+    fn input_level(&mut self, t0: f64, t1: f64) -> bool {
+        if self.level[0] <= t0 && t1 <= self.level[1] {
+            return true;
+        }
+        let (model, plant) = (&self.model, &self.model.plant);
+        if t0 >= self.level_retry {
+            let ahead = t0 + LEVEL_LOOKAHEAD.max(t1 - t0);
+            if plant.input_level(model, t0, ahead) {
+                self.level = [t0, ahead];
+                return true;
+            }
+            self.level_retry = t0 + LEVEL_LOOKAHEAD;
+        }
+        plant.input_level(model, t0, t1)
     }
 
     /// Makes the next output sample the first at or after `t` [s] (after the state was set by hand).
@@ -80,13 +111,13 @@ impl Simulation {
     /// Advances to `t_end` [s], calling `on_sample` at every output instant `k / output_rate`
     /// reached on the way (including t = 0 on the first call).
     pub fn advance(&mut self, t_end: f64, on_sample: &mut dyn FnMut(&Sample)) -> SimResult<()> {
-        let model = &self.model;
-        let t_out = model.output_period;
-        let t_ctrl = model.controller.period;
-        let eps = 1e-9 * t_out.min(t_ctrl).min(model.dt);
+        let t_out = self.model.output_period;
+        let t_ctrl = self.model.controller.period;
+        let eps = 1e-9 * t_out.min(t_ctrl).min(self.model.dt);
         // the state may have been set by hand since the last call: the first step evaluates it
         let mut held = false;
         loop {
+            let model = &self.model;
             let t = self.state.t;
             if held {
                 // held at rest on level road: the last evaluation stands, but for where it is
@@ -146,16 +177,15 @@ impl Simulation {
             } else {
                 t + dt
             };
-            if model.hold_rest
+            held = model.hold_rest
                 && self.scratch.at_rest(model.layout.len)
-                && model.plant.input_level(model, t, target)
-            {
+                && self.input_level(t, target);
+            let model = &self.model;
+            if held {
                 // at rest on level road the state holds (integrator::REST_LEVEL)
                 self.rest_steps += 1;
-                held = true;
             } else {
                 rk4_finish(model, &mut self.state, target - t, &mut self.scratch);
-                held = false;
             }
             self.state.t = target;
             check_state(model, &self.state)?;
