@@ -165,6 +165,7 @@ impl Simulation {
                 if command != self.state.command {
                     self.state.command = command;
                     first_stage(model, &self.state, &mut self.scratch);
+                    held = false;
                 }
                 self.state.samples += 1;
                 next_ctrl = self.state.samples as f64 * t_ctrl;
@@ -177,18 +178,20 @@ impl Simulation {
             } else {
                 t + dt
             };
+            // a state held through the last step has the rates it had then, unless a new command
+            // changed them
             held = model.hold_rest
-                && self.scratch.at_rest(model.layout.len)
+                && (held || self.scratch.at_rest(model.layout.len))
                 && self.input_level(t, target);
-            let model = &self.model;
             if held {
-                // at rest on level road the state holds (integrator::REST_LEVEL)
+                // at rest on level road the state holds (integrator::REST_LEVEL), checked already
                 self.rest_steps += 1;
-            } else {
-                rk4_finish(model, &mut self.state, target - t, &mut self.scratch);
+                self.state.t = target;
+                continue;
             }
+            rk4_finish(&self.model, &mut self.state, target - t, &mut self.scratch);
             self.state.t = target;
-            check_state(model, &self.state)?;
+            check_state(&self.model, &self.state)?;
         }
     }
 }
@@ -205,41 +208,57 @@ pub fn sensors_of(s: &Sample) -> Sensors {
     }
 }
 
-/// Fails with [`SimError::Diverged`] when the state is not finite or the arm left its range.
+/// Fails with [`SimError::Diverged`] when the state is not finite or the arm left its range, or
+/// with [`SimError::TippedOver`] when the hull pitched past [`MAX_PITCH`].
 fn check_state(model: &Model, state: &State) -> SimResult<()> {
     let lay = &model.layout;
+    // every step passes here: one pass without early exits, the reasons only on failure
+    let finite = !state.y[..lay.len]
+        .iter()
+        .fold(false, |bad, v| bad | !v.is_finite());
+    let upright = !(model.motion.is_none()
+        && model.plant.has_arm()
+        && state.y[lay.hull + 1].abs() > MAX_PITCH);
+    let joints = state.y[lay.arm].abs() <= MAX_JOINT_DEVIATION
+        && state.y[lay.arm + 1].abs() <= MAX_JOINT_DEVIATION;
+    if finite && upright && joints {
+        Ok(())
+    } else {
+        Err(state_error(model, state))
+    }
+}
+
+/// Why [`check_state`] refused `state`.
+#[cold]
+#[inline(never)]
+fn state_error(model: &Model, state: &State) -> SimError {
+    let lay = &model.layout;
     if let Some(i) = state.y[..lay.len].iter().position(|v| !v.is_finite()) {
-        return Err(SimError::Diverged {
+        return SimError::Diverged {
             t: state.t,
             quantity: format!("{} is not finite", lay.name(i)),
-        });
+        };
     }
-    if model.motion.is_none() && model.plant.has_arm() {
-        let (pitch, rate) = (state.y[lay.hull + 1], state.y[lay.hull_rate + 1]);
-        if pitch.abs() > MAX_PITCH {
-            return Err(if rate.abs() <= MAX_TIPPING_RATE {
-                SimError::TippedOver {
-                    t: state.t,
-                    pitch,
-                    limit: MAX_PITCH,
-                }
-            } else {
-                SimError::Diverged {
-                    t: state.t,
-                    quantity: format!("theta beyond {MAX_PITCH} rad at {:.0} rad/s", rate.abs()),
-                }
-            });
-        }
-    }
-    for k in 0..2 {
-        if state.y[lay.arm + k].abs() > MAX_JOINT_DEVIATION {
-            return Err(SimError::Diverged {
+    let (pitch, rate) = (state.y[lay.hull + 1], state.y[lay.hull_rate + 1]);
+    if model.motion.is_none() && model.plant.has_arm() && pitch.abs() > MAX_PITCH {
+        return if rate.abs() <= MAX_TIPPING_RATE {
+            SimError::TippedOver {
                 t: state.t,
-                quantity: format!("q{} beyond {MAX_JOINT_DEVIATION} rad", k + 1),
-            });
-        }
+                pitch,
+                limit: MAX_PITCH,
+            }
+        } else {
+            SimError::Diverged {
+                t: state.t,
+                quantity: format!("theta beyond {MAX_PITCH} rad at {:.0} rad/s", rate.abs()),
+            }
+        };
     }
-    Ok(())
+    let k = usize::from(state.y[lay.arm].abs() <= MAX_JOINT_DEVIATION);
+    SimError::Diverged {
+        t: state.t,
+        quantity: format!("q{} beyond {MAX_JOINT_DEVIATION} rad", k + 1),
+    }
 }
 
 /// The result of a whole run.
