@@ -348,3 +348,31 @@ fn a_very_deep_key_is_refused_without_overflowing() {
     let deep = format!("{}=1", vec!["a"; 100_000].join("."));
     assert_names(&default_with(&[&deep]), &["at most 4 parts"]);
 }
+
+#[test]
+fn a_state_that_leaves_its_range_is_named_in_the_error() {
+    // the driver checks every step's state in one pass and names the first reason it finds (a
+    // NaN set by hand has reached every slot after one step: the first slot is named)
+    let p = presets::find("default").unwrap();
+    let s = Scenario::from_toml_with_overrides(p.text, "default", &[]).unwrap();
+    let model = Model::build(&s, &presets::read_data).unwrap();
+    let lay = model.layout;
+    let cases: [(usize, f64, &str); 5] = [
+        (lay.wheel + 2, f64::NAN, "(hull heave z is not finite)"),
+        (lay.hull_rate, f64::INFINITY, "is not finite"),
+        (lay.arm, 1.2, "q1 beyond 1 rad"),
+        (lay.arm + 1, -1.2, "q2 beyond 1 rad"),
+        (lay.hull + 1, 0.6, "theta beyond 0.5 rad"),
+    ];
+    for (slot, value, expected) in cases {
+        let mut sim = mrarm::sim::Simulation::new(model.clone());
+        sim.state.y[slot] = value;
+        if slot == lay.hull + 1 {
+            // pitched past the limit at a rate no falling robot reaches: an integration blowing up
+            sim.state.y[lay.hull_rate + 1] = 50.0;
+        }
+        let e = sim.advance(0.01, &mut |_| {}).unwrap_err();
+        assert!(matches!(e, SimError::Diverged { .. }), "{expected}: {e}");
+        assert_names(&e.to_string(), &[expected]);
+    }
+}
