@@ -224,23 +224,27 @@ fn check_state(model: &Model, state: &State) -> SimResult<()> {
     if finite && upright && joints {
         Ok(())
     } else {
-        Err(state_error(model, state))
+        Err(state_error(model, state, finite, upright))
     }
 }
 
-/// Why [`check_state`] refused `state`.
+/// Why [`check_state`] refused `state`: not `finite`, not `upright`, or else a joint out of range.
 #[cold]
 #[inline(never)]
-fn state_error(model: &Model, state: &State) -> SimError {
+fn state_error(model: &Model, state: &State, finite: bool, upright: bool) -> SimError {
     let lay = &model.layout;
-    if let Some(i) = state.y[..lay.len].iter().position(|v| !v.is_finite()) {
+    if !finite {
+        let i = state.y[..lay.len]
+            .iter()
+            .position(|v| !v.is_finite())
+            .unwrap_or(0);
         return SimError::Diverged {
             t: state.t,
             quantity: format!("{} is not finite", lay.name(i)),
         };
     }
-    let (pitch, rate) = (state.y[lay.hull + 1], state.y[lay.hull_rate + 1]);
-    if model.motion.is_none() && model.plant.has_arm() && pitch.abs() > MAX_PITCH {
+    if !upright {
+        let (pitch, rate) = (state.y[lay.hull + 1], state.y[lay.hull_rate + 1]);
         return if rate.abs() <= MAX_TIPPING_RATE {
             SimError::TippedOver {
                 t: state.t,
@@ -254,6 +258,7 @@ fn state_error(model: &Model, state: &State) -> SimError {
             }
         };
     }
+    // the first joint beyond its range
     let k = usize::from(state.y[lay.arm].abs() <= MAX_JOINT_DEVIATION);
     SimError::Diverged {
         t: state.t,
