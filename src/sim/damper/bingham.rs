@@ -36,6 +36,21 @@ pub struct ElasticForce {
     pub stored: f64,
 }
 
+/// The quotients of a damper's geometry that every evaluation needs, from
+/// [`Bingham::geometry`]: a model computes them once at its build, and each evaluation multiplies
+/// by them (the same bits as computing them there).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Geometry {
+    /// Effective piston area `A_p` [m^2].
+    pub area: f64,
+    /// `A_p Lg / h` [m^2]: the yield force per unit of `c tau_y`.
+    pub yield_quotient: f64,
+    /// `0.8 w h^2` [m^3]: the plastic term of Yang's coefficient per unit of yield stress.
+    pub plastic_width: f64,
+    /// `12 A_p^2 Lg / (w h^3)` [m^3]: the viscous coefficient per unit of viscosity.
+    pub viscous_quotient: f64,
+}
+
 /// Geometry, fluid and coil of one MR damper: the `[damperN]` keys of `model = "bingham"` (and
 /// of the inner damper of `"maxwell"`), read straight from the scenario table. Ranges are in the
 /// parameter registry (`mrarm keys`).
@@ -103,6 +118,18 @@ impl Bingham {
         std::f64::consts::PI * (r1 + (r1 + self.gap))
     }
 
+    /// The geometry's quotients that [`Bingham::elastic_force_in`] and [`Bingham::force_in`]
+    /// read.
+    pub fn geometry(&self) -> Geometry {
+        let (area, h) = (self.area(), self.gap);
+        Geometry {
+            area,
+            yield_quotient: area * self.pole_length / h,
+            plastic_width: 0.8 * self.width() * h * h,
+            viscous_quotient: 12.0 * area * area * self.pole_length / (self.width() * h.powi(3)),
+        }
+    }
+
     /// Gap field `H = N I / (2 h)`, capped at `field_max` [A/m], for coil current `i` [A].
     pub fn field(&self, i: f64) -> f64 {
         (self.turns * i.abs() / (2.0 * self.gap)).min(self.field_max)
@@ -110,35 +137,17 @@ impl Bingham {
 
     /// Off-state viscous coefficient `12 eta A_p^2 Lg / (w h^3)` [N s/m] at viscosity `eta` [Pa s].
     pub fn viscous_coefficient(&self, eta: f64) -> f64 {
-        // the geometry's quotient first: no division waits for the viscosity
-        eta * (12.0 * self.area() * self.area() * self.pole_length
-            / (self.width() * self.gap.powi(3)))
+        eta * self.geometry().viscous_quotient
     }
 
     /// Yang's coefficient `c` [-] for flow `q` [m^3/s], viscosity `eta` [Pa s], yield stress `tau` [Pa].
     pub fn yang_coefficient(&self, q: f64, eta: f64, tau: f64) -> f64 {
-        2.07 + self.yang_growth(q, eta, tau)
-    }
-
-    /// The part of Yang's coefficient that grows with the flow, `c - 2.07 = 12 |Q| eta / (12 |Q|
-    /// eta + 0.8 w h^2 tau)` [-] (0 without flow).
-    fn yang_growth(&self, q: f64, eta: f64, tau: f64) -> f64 {
-        let viscous = 12.0 * q.abs() * eta;
-        let plastic = 0.8 * self.width() * self.gap * self.gap * tau;
-        if viscous == 0.0 || viscous + plastic <= 0.0 {
-            return 0.0;
-        }
-        viscous / (viscous + plastic)
+        2.07 + yang_growth(&self.geometry(), q, eta, tau)
     }
 
     /// Yield (plastic) force `A_p c tau Lg / h` [N] at piston speed `v` [m/s].
     pub fn yield_force(&self, v: f64, eta: f64, tau: f64) -> f64 {
-        if tau <= 0.0 {
-            return 0.0;
-        }
-        let q = self.area() * v;
-        // the geometry's quotient first: no division waits for the flow
-        self.yang_coefficient(q, eta, tau) * tau * (self.area() * self.pole_length / self.gap)
+        yield_force_in(&self.geometry(), v, eta, tau)
     }
 
     /// Damper force `R` [N] (> 0 resists extension) at rod speed `v` [m/s], coil current `i` [A]
@@ -149,8 +158,13 @@ impl Bingham {
 
     /// [`Bingham::force`] at the yield stress `tau` [Pa] the current gives.
     pub fn force_at(&self, v: f64, tau: f64, eta: f64) -> f64 {
-        let plastic = self.yield_force(v, eta, tau) + self.seal_friction;
-        self.viscous_coefficient(eta) * v + plastic * (v / self.smooth_velocity).ltanh()
+        self.force_in(&self.geometry(), v, tau, eta)
+    }
+
+    /// [`Bingham::force_at`] with the damper's [`Geometry`] computed already.
+    pub fn force_in(&self, g: &Geometry, v: f64, tau: f64, eta: f64) -> f64 {
+        let plastic = yield_force_in(g, v, eta, tau) + self.seal_friction;
+        eta * g.viscous_quotient * v + plastic * (v / self.smooth_velocity).ltanh()
     }
 
     /// The force with the elastic-plastic pre-yield element (`preyield_stiffness > 0`) at rod
@@ -165,16 +179,27 @@ impl Bingham {
     }
 
     /// [`Bingham::elastic_force`] at the yield stress `tau` [Pa] the current gives.
-    #[inline(always)]
     pub fn elastic_force_at(&self, v: f64, e: f64, tau: f64, eta: f64) -> ElasticForce {
+        self.elastic_force_in(&self.geometry(), v, e, tau, eta)
+    }
+
+    /// [`Bingham::elastic_force_at`] with the damper's [`Geometry`] computed already.
+    #[inline(always)]
+    pub fn elastic_force_in(
+        &self,
+        g: &Geometry,
+        v: f64,
+        e: f64,
+        tau: f64,
+        eta: f64,
+    ) -> ElasticForce {
         // the yield force A_p c tau Lg / h in its part at rest (c = 2.07) and the part that grows
-        // with the flow, from one evaluation of the geometry
+        // with the flow
         let (rest, flow) = if tau > 0.0 {
-            let area = self.area();
-            let y = tau * (area * self.pole_length / self.gap);
+            let y = tau * g.yield_quotient;
             (
                 2.07 * y,
-                self.yang_growth(area * v, eta, tau) * y * v.signum(),
+                yang_growth(g, g.area * v, eta, tau) * y * v.signum(),
             )
         } else {
             (0.0, 0.0)
@@ -185,7 +210,7 @@ impl Bingham {
         let slipping = (k * e).abs() >= hold && v * e > 0.0;
         let rate = if slipping { 0.0 } else { v };
         ElasticForce {
-            force: self.viscous_coefficient(eta) * v + flow + spring,
+            force: eta * g.viscous_quotient * v + flow + spring,
             rate,
             limit: hold / k,
             stored: spring * rate,
@@ -229,4 +254,25 @@ impl Bingham {
         };
         v * f.signum()
     }
+}
+
+/// The part of Yang's coefficient that grows with the flow, `c - 2.07 = 12 |Q| eta / (12 |Q| eta
+/// + 0.8 w h^2 tau)` [-] (0 without flow), for flow `q` [m^3/s], viscosity `eta` [Pa s] and yield
+/// stress `tau` [Pa].
+#[inline(always)]
+fn yang_growth(g: &Geometry, q: f64, eta: f64, tau: f64) -> f64 {
+    let viscous = 12.0 * q.abs() * eta;
+    let plastic = g.plastic_width * tau;
+    if viscous == 0.0 || viscous + plastic <= 0.0 {
+        return 0.0;
+    }
+    viscous / (viscous + plastic)
+}
+
+/// Yield (plastic) force `A_p c tau Lg / h` [N] at piston speed `v` [m/s].
+fn yield_force_in(g: &Geometry, v: f64, eta: f64, tau: f64) -> f64 {
+    if tau <= 0.0 {
+        return 0.0;
+    }
+    (2.07 + yang_growth(g, g.area * v, eta, tau)) * tau * g.yield_quotient
 }

@@ -11,7 +11,7 @@ pub mod maxwell;
 pub mod rotary_shear;
 pub mod thermal;
 
-use bingham::Bingham;
+use bingham::{Bingham, Geometry};
 use bouc_wen::BoucWen;
 use fluid::YieldMemo;
 use maxwell::Maxwell;
@@ -265,6 +265,31 @@ impl Damper {
         i_cmd: f64,
         s: &[f64],
         ds: &mut [f64],
+        memo: DamperMemo,
+    ) -> DamperOutput {
+        self.eval_in(&self.geometry(), x, v, i_cmd, s, ds, memo)
+    }
+
+    /// The quotients of a valve-mode damper's geometry ([`bingham::Geometry`]; zero for the
+    /// other models, which do not read them).
+    pub fn geometry(&self) -> Geometry {
+        match &self.kind {
+            DamperKind::Bingham(b) => b.geometry(),
+            _ => Geometry::default(),
+        }
+    }
+
+    /// [`Damper::eval_memo`] with the damper's [`Damper::geometry`] computed already (a model
+    /// computes it at its build).
+    #[allow(clippy::too_many_arguments)]
+    pub fn eval_in(
+        &self,
+        geometry: &Geometry,
+        x: f64,
+        v: f64,
+        i_cmd: f64,
+        s: &[f64],
+        ds: &mut [f64],
         mut memo: DamperMemo,
     ) -> DamperOutput {
         let temp = s[SLOT_TEMPERATURE];
@@ -286,13 +311,13 @@ impl Damper {
                     .fluid
                     .yield_stress_memo(b.field(i), &mut memo.yield_stress);
                 if b.preyield_stiffness > 0.0 {
-                    let el = b.elastic_force_at(v, s[SLOT_ELASTIC], tau, eta);
+                    let el = b.elastic_force_in(geometry, v, s[SLOT_ELASTIC], tau, eta);
                     ds[SLOT_ELASTIC] = el.rate;
                     stored_rate = el.stored;
                     out.elastic_limit = el.limit;
                     out.force = el.force;
                 } else {
-                    out.force = b.force_at(v, tau, eta);
+                    out.force = b.force_in(geometry, v, tau, eta);
                 }
                 out.current = i;
             }

@@ -5,6 +5,7 @@ use crate::sim::arm::ArmModel;
 use crate::sim::budget;
 use crate::sim::chassis::ChassisModel;
 use crate::sim::control::Controller;
+use crate::sim::damper::bingham::Geometry;
 use crate::sim::damper::{Damper, DamperKind};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::math::Libm;
@@ -54,6 +55,9 @@ pub struct Model {
     pub mounts: [Mount; 2],
     /// Dampers at A and at B.
     pub dampers: [Damper; 2],
+    /// The quotients of each damper's geometry, computed from `dampers` at the build (a changed
+    /// damper needs a new model).
+    pub damper_geometry: [Geometry; 2],
     /// The road.
     pub road: Road,
     /// The road as each contact feels it: the wheel's envelope averaged over the track pad.
@@ -108,6 +112,7 @@ impl Model {
             plant,
             arm,
             mounts,
+            damper_geometry: [dampers[0].geometry(), dampers[1].geometry()],
             dampers,
             road,
             track,

@@ -31,7 +31,15 @@ pub fn rhs(
     let d = lay.damper[0];
     let (s, ds) = (&y[d..d + DAMPER_SLOTS], &mut dy[d..d + DAMPER_SLOTS]);
     let damper = &model.dampers[0];
-    let out = damper.eval_memo(zs - zu, dzs - dzu, cmd[0], s, ds, p.damper[0].memo);
+    let out = damper.eval_in(
+        &model.damper_geometry[0],
+        zs - zu,
+        dzs - dzu,
+        cmd[0],
+        s,
+        ds,
+        p.damper[0].memo,
+    );
     let r = out.force - damper.rest_force();
     let spring = qc.k * (zs - zu);
     let ddzs = (-spring - r) / qc.m_s;

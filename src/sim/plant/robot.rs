@@ -85,7 +85,15 @@ pub fn rhs(
         let rate = m.lever * dq[k];
         let o = lay.damper[k];
         let (s, ds) = (&y[o..o + DAMPER_SLOTS], &mut dy[o..o + DAMPER_SLOTS]);
-        let out = model.dampers[k].eval_memo(m.stroke, rate, cmd[k], s, ds, p.damper[k].memo);
+        let out = model.dampers[k].eval_in(
+            &model.damper_geometry[k],
+            m.stroke,
+            rate,
+            cmd[k],
+            s,
+            ds,
+            p.damper[k].memo,
+        );
         tau[k] = -out.force * m.lever;
         p.mount[k] = m;
         p.damper_rate[k] = rate;
