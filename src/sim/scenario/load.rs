@@ -1,6 +1,7 @@
 //! Reading a scenario from TOML text, applying `KEY=VALUE` overrides, writing it back.
 
 use super::damper_table;
+use super::registry::{self, Kind};
 use super::types::{DamperModel, Scenario};
 use super::validate::validate;
 use crate::sim::error::{SimError, SimResult};
@@ -36,7 +37,19 @@ impl Scenario {
 
     /// Applies overrides to an already parsed scenario (used by the apps and by sweeps), on its
     /// table of values: what writing it as TOML and reading that back gives, without the text.
+    /// Overrides that each set a real-valued key to a number (a sweep's points) take the
+    /// parameter registry's setters instead, which give the same scenario without the table.
     pub fn with_overrides(&self, overrides: &[String]) -> SimResult<Scenario> {
+        let scenario = match self.with_numbers(overrides) {
+            Some(s) => s,
+            None => self.with_overrides_by_table(overrides)?,
+        };
+        validate(&scenario)?;
+        Ok(scenario)
+    }
+
+    /// The overrides applied on the scenario's table of values, not validated.
+    fn with_overrides_by_table(&self, overrides: &[String]) -> SimResult<Scenario> {
         let err = |reason: String| SimError::Override {
             given: overrides.join(" "),
             reason,
@@ -46,10 +59,33 @@ impl Scenario {
         for o in overrides {
             apply_override(&mut table, o)?;
         }
-        let scenario = Scenario::deserialize(toml::Value::Table(table))
-            .map_err(|e| err(e.to_string().trim_end().to_string()))?;
-        validate(&scenario)?;
-        Ok(scenario)
+        Scenario::deserialize(toml::Value::Table(table))
+            .map_err(|e| err(e.to_string().trim_end().to_string()))
+    }
+
+    /// The overrides applied by the registry's setters, not validated, when every one sets a
+    /// real-valued key that the scenario has (a damper key of the table's model) to a finite
+    /// number in TOML syntax; `None` otherwise, and the table takes them (and names what is
+    /// wrong with them).
+    fn with_numbers(&self, overrides: &[String]) -> Option<Scenario> {
+        let mut s = self.clone();
+        for o in overrides {
+            let (key, raw) = o.split_once('=')?;
+            let param = registry::find(key.trim())?;
+            if !matches!(param.info.kind, Kind::Number) {
+                return None;
+            }
+            // an integer reads as the real number it is, as serde reads it into a real field
+            let v = match parse_value(raw.trim()) {
+                toml::Value::Float(v) => v,
+                toml::Value::Integer(i) => i as f64,
+                _ => return None,
+            };
+            if !v.is_finite() || !param.set(&mut s, v) {
+                return None;
+            }
+        }
+        Some(s)
     }
 
     /// Writes the scenario as TOML; reading the text back gives an equal scenario.
@@ -119,4 +155,79 @@ fn apply_override(root: &mut toml::Table, given: &str) -> SimResult<()> {
     }
     table.insert(last, value);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::damper::DamperModel as Model;
+
+    /// Every real-valued key of every damper model, set through the registry, gives the scenario
+    /// that the table's round trip gives.
+    #[test]
+    fn numbers_set_by_the_registry_give_the_tables_scenario() {
+        let text = crate::presets::find("default").unwrap().text;
+        let mut checked = 0;
+        for model in Model::ALL {
+            let name = crate::sim::scenario::model_name(model);
+            let base = Scenario::from_toml_str(text, "default")
+                .unwrap()
+                .with_overrides_by_table(&[
+                    format!("damper1.model={name}"),
+                    format!("damper2.model={name}"),
+                ])
+                .unwrap();
+            for p in registry::all() {
+                if !matches!(p.info.kind, Kind::Number) {
+                    continue;
+                }
+                // a value of the key's scale that no default has (a key left unset, such as
+                // sim.dt, gets one of a step's scale), as TOML writes it and as an integer
+                let v = p.get(&base).map_or(1e-3, |v| v * 1.25 + 0.0625);
+                for given in [format!("{}={v:?}", p.key), format!("{}=3", p.key)] {
+                    let o = [given.clone()];
+                    let by_registry = base.with_numbers(&o);
+                    match base.with_overrides_by_table(&o) {
+                        Ok(by_table) if by_registry.is_some() => {
+                            assert_eq!(by_registry, Some(by_table), "{given} ({name})");
+                            checked += 1;
+                        }
+                        // the registry may leave a key to the table, never take one it refuses
+                        Ok(_) => {}
+                        Err(e) => assert!(by_registry.is_none(), "{given} ({name}): {e}"),
+                    }
+                }
+            }
+        }
+        assert!(checked > 1000, "only {checked} overrides checked");
+    }
+
+    /// What the registry does not set takes the table: words, whole-number keys, keys of
+    /// another damper model, values that are not TOML numbers, and malformed overrides.
+    #[test]
+    fn other_overrides_take_the_table() {
+        let base =
+            Scenario::from_toml_str(crate::presets::find("default").unwrap().text, "d").unwrap();
+        let height = registry::key::TERRAIN_HEIGHT;
+        for given in [
+            "damper1.model=viscous".to_string(),
+            format!("{}=3", registry::key::TERRAIN_SEED),
+            "damper1.damping=300".to_string(),
+            format!("{height}=.05"),
+            format!("{height}=inf"),
+            height.to_string(),
+            "no.such.key=1".to_string(),
+        ] {
+            assert!(
+                base.with_numbers(std::slice::from_ref(&given)).is_none(),
+                "{given}"
+            );
+        }
+        // and a number out of range is refused by the validation, naming the key
+        let e = base
+            .with_overrides(&[format!("{height}=-1")])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(height), "{e}");
+    }
 }
