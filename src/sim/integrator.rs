@@ -8,7 +8,7 @@
 
 use crate::sim::damper::DAMPER_SLOTS;
 use crate::sim::plant::model::Model;
-use crate::sim::rhs::{rhs, Probe};
+use crate::sim::rhs::{rhs, stage_rates, Probe};
 use crate::sim::state::{State, MAX_STATES};
 
 /// Scratch memory of the integrator (caller-owned, reused every step).
@@ -63,7 +63,7 @@ pub fn rk4_finish(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
         h,
         &mut sc.k,
         &mut sc.tmp,
-        &mut |t, y, dy| rhs(model, t, y, cmd, dy, probe),
+        &mut |t, y, dy| stage_rates(model, t, y, cmd, dy, probe),
     );
     // the dampers' plastic correctors, with the limits of the step's last evaluation
     for k in 0..2 {

@@ -17,5 +17,18 @@ pub fn rhs(
     dy: &mut [f64; MAX_STATES],
     p: &mut Probe,
 ) {
-    model.plant.rhs(model, t, y, cmd, dy, p)
+    model.plant.rhs::<true>(model, t, y, cmd, dy, p)
+}
+
+/// [`rhs`] for a later stage of a step: the same rates, and in the probe only what the next
+/// evaluation and the step's end read (the dampers' outputs), not the outputs' quantities.
+pub fn stage_rates(
+    model: &Model,
+    t: f64,
+    y: &[f64; MAX_STATES],
+    cmd: [f64; 2],
+    dy: &mut [f64; MAX_STATES],
+    p: &mut Probe,
+) {
+    model.plant.rhs::<false>(model, t, y, cmd, dy, p)
 }

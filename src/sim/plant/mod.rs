@@ -127,8 +127,9 @@ impl Plant {
         }
     }
 
-    /// State rates `dy` and the probe at time `t` (see [`crate::sim::rhs::rhs`]).
-    pub fn rhs(
+    /// State rates `dy` and the probe at time `t` (see [`crate::sim::rhs::rhs`]); with
+    /// `OUTPUTS` false a plant may leave out of the probe what only the outputs read.
+    pub fn rhs<const OUTPUTS: bool>(
         &self,
         model: &Model,
         t: f64,
@@ -138,7 +139,7 @@ impl Plant {
         p: &mut Probe,
     ) {
         match self {
-            Plant::Robot => robot::rhs(model, t, y, cmd, dy, p),
+            Plant::Robot => robot::rhs::<OUTPUTS>(model, t, y, cmd, dy, p),
             Plant::QuarterCar(qc) => quarter_car::rhs(model, qc, t, y, cmd, dy, p),
         }
     }

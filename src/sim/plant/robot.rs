@@ -15,8 +15,10 @@ use crate::sim::scenario::Coupling;
 use crate::sim::state::{Layout, State, MAX_STATES};
 use nalgebra::Complex;
 
-/// Right-hand side of the robot.
-pub fn rhs(
+/// Right-hand side of the robot. With `OUTPUTS` false (RK4's later stages) the probe gets only
+/// the dampers' outputs, which the next stage's memos and the step's plastic corrector read; the
+/// rates are the same.
+pub fn rhs<const OUTPUTS: bool>(
     model: &Model,
     t: f64,
     y: &[f64; MAX_STATES],
@@ -59,7 +61,9 @@ pub fn rhs(
                     .max(0.0);
             let fs = ch.k_s * (zw[i] - z - a * s) + ch.c_s * (dzw[i] - dz - a * a_c);
             ddzw[i] = (contact - w - fs) * ch.inv_wheel_mass;
-            contacts[i] = contact;
+            if OUTPUTS {
+                contacts[i] = contact;
+            }
             let f = preloads[i] + fs;
             sum_f += f;
             sum_m += f * a * c;
@@ -67,7 +71,7 @@ pub fn rhs(
         dy[lay.hull] = dz;
         dy[lay.hull + 1] = dtheta;
         p.x_hull = x_hull;
-    } else {
+    } else if OUTPUTS {
         p.contact[..ch.stations.len()].copy_from_slice(&ch.contact_static);
     }
 
@@ -95,13 +99,17 @@ pub fn rhs(
             p.damper[k].memo,
         );
         tau[k] = -out.force * m.lever;
-        p.mount[k] = m;
-        p.damper_rate[k] = rate;
         p.damper[k] = out;
+        if OUTPUTS {
+            p.mount[k] = m;
+            p.damper_rate[k] = rate;
+        }
     }
-    p.q = q;
-    p.dq = dq;
-    p.q_sc = q_sc;
+    if OUTPUTS {
+        p.q = q;
+        p.dq = dq;
+        p.q_sc = q_sc;
+    }
 
     // --- hull accelerations, hinge A kinematics and arm accelerations ---
     let ddq = match &model.motion {
@@ -134,6 +142,10 @@ pub fn rhs(
             };
             dy[lay.hull_rate] = ddz;
             dy[lay.hull_rate + 1] = ddtheta;
+            if !OUTPUTS {
+                return_rates(lay, dq, ddq, dy);
+                return;
+            }
             let (s, c) = sc;
             let acc = hinge_acceleration(ax, az, sc, dtheta, ddz, ddtheta);
             p.base = BaseMotion {
@@ -153,6 +165,12 @@ pub fn rhs(
     p.theta_sc = sc;
     p.z_hull = z;
     p.ddq = ddq;
+    return_rates(lay, dq, ddq, dy);
+}
+
+/// The joints' rates and accelerations into `dy`.
+#[inline(always)]
+fn return_rates(lay: &Layout, dq: [f64; 2], ddq: [f64; 2], dy: &mut [f64; MAX_STATES]) {
     dy[lay.arm] = dq[0];
     dy[lay.arm + 1] = dq[1];
     dy[lay.arm + 2] = ddq[0];
