@@ -3,24 +3,15 @@
 //! (`std::thread` workers and a channel, `src/app/sweep_threads.rs`). The baseline in the same
 //! process is the same grid on one thread.
 
+mod support;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use mrarm::presets;
-use mrarm::sim::sweep::{grid, run_point, Axis};
-use mrarm::sim::Scenario;
+use mrarm::sim::sweep::run_point;
 use rayon::prelude::*;
 
 fn bench(c: &mut Criterion) {
-    let base = Scenario::from_toml_with_overrides(
-        presets::find("default").unwrap().text,
-        "default",
-        &["sim.duration=5".to_string()],
-    )
-    .unwrap();
-    let axes = [
-        Axis::parse("terrain.height=0.02:0.06:20").unwrap(),
-        Axis::parse("control.current1=0:2:20").unwrap(),
-    ];
-    let points = grid(&axes);
+    let (base, points) = support::sweep_grid();
     let mut g = c.benchmark_group("sweep 20x20 of 5 s runs");
     g.sample_size(10);
     g.bench_function("parallel (all cores)", |b| {

@@ -1,6 +1,10 @@
-//! What the speed measurements share (`benches/realtime.rs` and `examples/speed.rs`, which takes
-//! this file by its path): the default preset with overrides, its busy state and one evaluation
-//! of the right-hand side there.
+//! What the speed measurements share (`benches/realtime.rs`, `benches/sweep.rs`, and
+//! `examples/speed.rs` and `examples/sweep_speed.rs`, which take this file by its path): the
+//! default preset with overrides, its busy state and one evaluation of the right-hand side there,
+//! and the sweeps' grid.
+
+// each bench and example takes what it needs of these
+#![allow(dead_code)]
 
 use mrarm::presets;
 use mrarm::sim::rhs::{rhs, Probe};
@@ -35,4 +39,18 @@ pub fn evaluate(m: &Model, state: &State, dy: &mut [f64; MAX_STATES], p: &mut Pr
         p,
     );
     black_box(dy[0])
+}
+
+/// The sweeps' benchmark: the default preset cut to 5 s and its 20 x 20 grid of
+/// `terrain.height` x `control.current1`, each point as the sweep runs it.
+pub fn sweep_grid() -> (Scenario, Vec<Vec<(String, f64)>>) {
+    use mrarm::sim::sweep::{grid, Axis};
+    let text = presets::find("default").expect("the default preset").text;
+    let base = Scenario::from_toml_with_overrides(text, "default", &["sim.duration=5".to_string()])
+        .expect("the default preset for 5 s");
+    let axes = [
+        Axis::parse("terrain.height=0.02:0.06:20").expect("an axis"),
+        Axis::parse("control.current1=0:2:20").expect("an axis"),
+    ];
+    (base, grid(&axes))
 }
