@@ -126,8 +126,14 @@ impl Bingham {
             area,
             yield_quotient: area * self.pole_length / h,
             plastic_width: 0.8 * self.width() * h * h,
-            viscous_quotient: 12.0 * area * area * self.pole_length / (self.width() * h.powi(3)),
+            viscous_quotient: self.viscous_quotient(area),
         }
+    }
+
+    /// `12 A_p^2 Lg / (w h^3)` [m^3] for the piston area `area` [m^2]: the viscous coefficient per
+    /// unit of viscosity.
+    fn viscous_quotient(&self, area: f64) -> f64 {
+        12.0 * area * area * self.pole_length / (self.width() * self.gap.powi(3))
     }
 
     /// Gap field `H = N I / (2 h)`, capped at `field_max` [A/m], for coil current `i` [A].
@@ -137,7 +143,8 @@ impl Bingham {
 
     /// Off-state viscous coefficient `12 eta A_p^2 Lg / (w h^3)` [N s/m] at viscosity `eta` [Pa s].
     pub fn viscous_coefficient(&self, eta: f64) -> f64 {
-        eta * self.geometry().viscous_quotient
+        // the geometry's quotient alone: the Maxwell model's inverse asks for it every evaluation
+        eta * self.viscous_quotient(self.area())
     }
 
     /// Yang's coefficient `c` [-] for flow `q` [m^3/s], viscosity `eta` [Pa s], yield stress `tau` [Pa].
@@ -222,9 +229,9 @@ impl Bingham {
         if v == 0.0 {
             return 0.0;
         }
-        let tau = self.fluid.yield_stress(self.field(i));
-        let plastic = self.yield_force(v, eta, tau) + self.seal_friction;
-        self.viscous_coefficient(eta) * v + plastic * v.signum()
+        let (g, tau) = (self.geometry(), self.fluid.yield_stress(self.field(i)));
+        let plastic = yield_force_in(&g, v, eta, tau) + self.seal_friction;
+        eta * g.viscous_quotient * v + plastic * v.signum()
     }
 
     /// Inverse of [`Bingham::force_exact`]: the rod speed [m/s] at which the damper carries force
