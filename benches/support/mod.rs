@@ -7,6 +7,7 @@
 #![allow(dead_code)]
 
 use mrarm::presets;
+use mrarm::sim::plant::RoadMemo;
 use mrarm::sim::rhs::{rhs, Probe};
 use mrarm::sim::state::{State, MAX_STATES};
 use mrarm::sim::{Model, Scenario, Simulation};
@@ -28,8 +29,11 @@ pub fn busy_state(m: &Model) -> Result<State, String> {
     Ok(sim.state)
 }
 
-/// One evaluation of the right-hand side at `state`, which the optimiser may not skip.
+/// One evaluation of the right-hand side at `state`, which the optimiser may not skip, with the
+/// road under the stations looked up as at the first evaluation of an instant (the probe's
+/// memo of it emptied).
 pub fn evaluate(m: &Model, state: &State, dy: &mut [f64; MAX_STATES], p: &mut Probe) -> f64 {
+    p.road = RoadMemo::default();
     rhs(
         m,
         black_box(state.t),

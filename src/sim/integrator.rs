@@ -41,6 +41,8 @@ pub fn rk4_step(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
 
 /// Evaluates the first RK4 stage at `state` into the scratch (its probe then describes `state`).
 pub fn first_stage(model: &Model, state: &State, sc: &mut Scratch) {
+    // the last stage of the step before was at this instant: its road serves
+    sc.probe.road = sc.stage_probe.road;
     rhs(
         model,
         state.t,

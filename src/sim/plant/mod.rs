@@ -10,7 +10,7 @@ pub mod quarter_car;
 pub mod robot;
 mod sample;
 
-pub use probe::Probe;
+pub use probe::{Probe, RoadMemo};
 pub use sample::{Column, Sample};
 
 use crate::sim::control::laws::DamperView;

@@ -33,4 +33,28 @@ pub struct Probe {
     pub damper_rate: [f64; 2],
     /// Damper forces and currents.
     pub damper: [DamperOutput; 2],
+    /// The road under each station where the hull was (see [`RoadMemo`]).
+    pub road: RoadMemo,
+}
+
+/// The contact height [m] and slope [-] under each station for the hull's CG at world x `x`
+/// [m]: the road depends on the instant alone, and RK4 evaluates twice at each of two instants
+/// of a step (its middle stages, then its last stage and the next step's first), so every other
+/// evaluation reads the road from here. An empty memo (`x` infinite, the default) matches no
+/// instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RoadMemo {
+    /// The hull's world x [m] the memo holds the road for (infinite: none).
+    pub x: f64,
+    /// Height and slope under each station.
+    pub at: [(f64, f64); MAX_WHEELS],
+}
+
+impl Default for RoadMemo {
+    fn default() -> Self {
+        RoadMemo {
+            x: f64::INFINITY,
+            at: [(0.0, 0.0); MAX_WHEELS],
+        }
+    }
 }

@@ -52,9 +52,18 @@ pub fn rhs<const OUTPUTS: bool>(
         let ddzw = &mut dy[lay.wheel_rate..][..n];
         let contacts = &mut p.contact[..n];
         let a_c = dtheta * c;
+        // the road depends on the instant alone: a second evaluation there reads it back
+        let fresh = p.road.x != x_hull;
+        p.road.x = x_hull;
+        let road = &mut p.road.at[..n];
         for i in 0..n {
             let a = stations[i];
-            let (ze, slope) = model.track.at(&model.road, x_hull + a);
+            let (ze, slope) = if fresh {
+                road[i] = model.track.at(&model.road, x_hull + a);
+                road[i]
+            } else {
+                road[i]
+            };
             let w = statics[i];
             let contact =
                 (w + ch.k_t * (ze - zw[i] - gaps[i]) + ch.c_t * (slope * ch.speed - dzw[i]))
@@ -178,9 +187,14 @@ fn return_rates(lay: &Layout, dq: [f64; 2], ddq: [f64; 2], dy: &mut [f64; MAX_ST
 }
 
 /// The evaluation `p` of a state held at rest on level road, moved to time `t` [s]: the hull's
-/// and hinge A's world x, as [`rhs`] writes them.
+/// and hinge A's world x, as [`rhs`] writes them, and where its road memo holds.
 pub fn probe_moved_to(model: &Model, t: f64, p: &mut Probe) {
     p.x_hull = model.chassis.speed * t;
+    // the road is level under every station from where the evaluation was to here
+    // (`Plant::input_level`): its memo holds here as well
+    if p.road.x.is_finite() {
+        p.road.x = p.x_hull;
+    }
     p.base.x = hinge_x(model.chassis.hinge, p.x_hull, p.theta_sc);
 }
 
