@@ -36,7 +36,10 @@ fn models() -> Vec<(&'static str, Model)> {
     vec![
         ("default", preset_model("default", &[])),
         ("rough-road", preset_model("rough-road", &[])),
-        ("rigid wheel", preset_model("default", &["chassis.track_pad_length=0"])),
+        (
+            "rigid wheel",
+            preset_model("default", &["chassis.track_pad_length=0"]),
+        ),
     ]
 }
 
