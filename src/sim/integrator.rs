@@ -41,7 +41,8 @@ pub fn rk4_step(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
 
 /// Evaluates the first RK4 stage at `state` into the scratch (its probe then describes `state`).
 pub fn first_stage(model: &Model, state: &State, sc: &mut Scratch) {
-    // the last stage of the step before was at this instant: its road serves
+    // the step before ended at this instant (unless the state held or was set by hand, when
+    // the memo's x does not match and the road is looked up again)
     sc.probe.road = sc.stage_probe.road;
     rhs(
         model,

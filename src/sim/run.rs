@@ -35,7 +35,8 @@ pub const LEVEL_LOOKAHEAD: f64 = 0.1;
 /// A model, its state and the driver's bookkeeping.
 #[derive(Clone, Debug)]
 pub struct Simulation {
-    /// The model (a changed model needs a new simulation: the driver's bookkeeping reads it).
+    /// The model (a changed model needs a new simulation: the driver's bookkeeping reads it, and
+    /// its scratch keeps what this model's road gave, [`crate::sim::plant::RoadMemo`]).
     pub model: Model,
     /// The state.
     pub state: State,

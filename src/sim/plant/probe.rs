@@ -40,8 +40,8 @@ pub struct Probe {
 /// The contact height [m] and slope [-] under each station for the hull's CG at world x `x`
 /// [m]: the road depends on the instant alone, and RK4 evaluates twice at each of two instants
 /// of a step (its middle stages, then its last stage and the next step's first), so every other
-/// evaluation reads the road from here. An empty memo (`x` infinite, the default) matches no
-/// instant.
+/// evaluation reads the road from here. A memo serves one model (the road it was looked up on).
+/// An empty memo (`x` infinite, the default) matches no hull's x of a run, which stays finite.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RoadMemo {
     /// The hull's world x [m] the memo holds the road for (infinite: none).

@@ -16,8 +16,9 @@ use crate::sim::state::{Layout, State, MAX_STATES};
 use nalgebra::Complex;
 
 /// Right-hand side of the robot. With `OUTPUTS` false (RK4's later stages) the probe gets only
-/// the dampers' outputs, which the next stage's memos and the step's plastic corrector read; the
-/// rates are the same.
+/// what the next evaluations read: the dampers' outputs (their memos, and the limits of the
+/// step's plastic corrector), the hull's world x and the road under the stations there
+/// ([`crate::sim::plant::RoadMemo`]); the rates are the same.
 pub fn rhs<const OUTPUTS: bool>(
     model: &Model,
     t: f64,
@@ -191,7 +192,9 @@ fn return_rates(lay: &Layout, dq: [f64; 2], ddq: [f64; 2], dy: &mut [f64; MAX_ST
 pub fn probe_moved_to(model: &Model, t: f64, p: &mut Probe) {
     p.x_hull = model.chassis.speed * t;
     // the road is level under every station from where the evaluation was to here
-    // (`Plant::input_level`): its memo holds here as well
+    // (`Plant::input_level`): its memo holds here as well, and the moved probe is the one a
+    // fresh evaluation here gives (the next step's first evaluation starts from the later
+    // stages' memo, not this one)
     if p.road.x.is_finite() {
         p.road.x = p.x_hull;
     }
