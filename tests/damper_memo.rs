@@ -3,13 +3,15 @@
 //! results of a direct evaluation, and a run that carries them from step to step equals the
 //! state-by-state evaluation that starts each time from an empty memo.
 
+mod common;
+
+use common::stops;
 use mrarm::presets;
 use mrarm::sim::damper::fluid::{Fluid, YieldMemo};
 use mrarm::sim::damper::thermal::{Thermal, ViscosityMemo, ANCHOR_SPACING};
 use mrarm::sim::damper::{Damper, DamperMemo, DAMPER_SLOTS};
 use mrarm::sim::math::Libm;
-use mrarm::sim::outputs::Sample;
-use mrarm::sim::{Model, Scenario, Simulation};
+use mrarm::sim::{Model, Scenario};
 
 fn load_model(overrides: &[String]) -> Model {
     let text = presets::find("default").unwrap().text;
@@ -136,26 +138,14 @@ fn a_run_with_memos_equals_fresh_evaluations_of_its_states() {
     ] {
         let mut model = load_model(&overrides);
         model.scenario.sim.duration = 4.0;
-        let mut sim = Simulation::new(model);
-        let mut run = Vec::new();
-        let mut states = Vec::new();
-        let mut t = 0.0;
-        while t < 4.0 {
-            t += 0.5;
-            sim.advance(t, &mut |s: &Sample| run.push(*s)).unwrap();
-            states.push(sim.state);
+        let times: Vec<f64> = (1..=8).map(|k| 0.5 * k as f64).collect();
+        let run = stops(&model, &times);
+        for s in &run {
+            let (fresh, recorded) = (&s.fresh, &s.recorded);
+            assert_eq!(fresh.r, recorded.r, "{overrides:?} at t = {}", s.state.t);
+            assert_eq!(fresh.temperature, recorded.temperature);
+            assert_eq!(fresh.d_c, recorded.d_c);
         }
-        // the last sample of each advance describes the state it stopped at
-        let mut k = 0;
-        for st in &states {
-            while run[k].t < st.t - 1e-12 {
-                k += 1;
-            }
-            let fresh = Sample::of(&sim.model, st);
-            assert_eq!(fresh.r, run[k].r, "{overrides:?} at t = {}", st.t);
-            assert_eq!(fresh.temperature, run[k].temperature);
-            assert_eq!(fresh.d_c, run[k].d_c);
-        }
-        assert!(run.last().unwrap().temperature[0] > 20.0);
+        assert!(run.last().unwrap().recorded.temperature[0] > 20.0);
     }
 }

@@ -5,25 +5,17 @@
 
 mod common;
 
-use common::preset_model;
+use common::{preset_model, stops};
 use mrarm::sim::damper::DAMPER_SLOTS;
 use mrarm::sim::integrator::{rk4_finish_with, rk4_step, Scratch};
-use mrarm::sim::outputs::Sample;
 use mrarm::sim::plant::RoadMemo;
 use mrarm::sim::rhs::{rhs, stage_rates, Probe};
 use mrarm::sim::state::{State, MAX_STATES};
-use mrarm::sim::{Model, Simulation};
+use mrarm::sim::Model;
 
 /// The states of a run at `times` [s].
 fn states_at(m: &Model, times: &[f64]) -> Vec<State> {
-    let mut sim = Simulation::new(m.clone());
-    times
-        .iter()
-        .map(|&t| {
-            sim.advance(t, &mut |_| {}).unwrap();
-            sim.state
-        })
-        .collect()
+    stops(m, times).into_iter().map(|s| s.state).collect()
 }
 
 /// The rates and the probe of an evaluation of `state` from the probe `p`.
@@ -152,24 +144,12 @@ fn steps_with_the_memo_equal_steps_that_look_the_road_up_at_every_stage() {
 
 #[test]
 fn a_run_with_the_memo_equals_fresh_evaluations_of_its_states() {
+    let times: Vec<f64> = (1..=8).map(|k| 2.0 + 0.25 * k as f64).collect();
     for (name, m) in models() {
-        let mut sim = Simulation::new(m.clone());
-        let mut run = Vec::new();
-        let mut states = Vec::new();
-        let mut t = 2.0;
-        while t < 4.0 {
-            t += 0.25;
-            sim.advance(t, &mut |s: &Sample| run.push(*s)).unwrap();
-            states.push(sim.state);
-        }
-        let mut k = 0;
-        for st in &states {
-            while run[k].t < st.t - 1e-12 {
-                k += 1;
-            }
-            let fresh = Sample::of(&sim.model, st);
-            assert_eq!(fresh.f_zi, run[k].f_zi, "{name} at t = {}", st.t);
-            assert_eq!(fresh.d_c, run[k].d_c, "{name} at t = {}", st.t);
+        for s in stops(&m, &times) {
+            let t = s.state.t;
+            assert_eq!(s.fresh.f_zi, s.recorded.f_zi, "{name} at t = {t}");
+            assert_eq!(s.fresh.d_c, s.recorded.d_c, "{name} at t = {t}");
         }
     }
 }

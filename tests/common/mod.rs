@@ -17,3 +17,39 @@ pub fn model_from(text: &str) -> Model {
     let s = Scenario::from_toml_str(text, "test").expect("valid scenario");
     Model::build(&s, &presets::read_data).expect("model builds")
 }
+
+/// One stop of a run ([`stops`]): the state there, the output sample the run gave at it, and the
+/// sample a fresh evaluation of that state gives.
+pub struct Stop {
+    /// The state at the stop.
+    pub state: mrarm::sim::state::State,
+    /// The run's own sample at the stop's instant.
+    pub recorded: mrarm::sim::outputs::Sample,
+    /// The sample of a fresh evaluation of the state (an empty probe).
+    pub fresh: mrarm::sim::outputs::Sample,
+}
+
+/// A run of `model` that stops at each of `times` [s] (increasing): what the run carried from
+/// step to step (the dampers' and the road's memos) against fresh evaluations of its states.
+pub fn stops(model: &Model, times: &[f64]) -> Vec<Stop> {
+    use mrarm::sim::outputs::Sample;
+    let mut sim = mrarm::sim::Simulation::new(model.clone());
+    let mut run: Vec<Sample> = Vec::new();
+    times
+        .iter()
+        .map(|&t| {
+            sim.advance(t, &mut |s: &Sample| run.push(*s)).unwrap();
+            // the last sample of an advance describes the state it stopped at
+            let recorded = *run.last().expect("a sample");
+            assert!(
+                (recorded.t - sim.state.t).abs() < 1e-12,
+                "a sample at the stop"
+            );
+            Stop {
+                state: sim.state,
+                recorded,
+                fresh: Sample::of(&sim.model, &sim.state),
+            }
+        })
+        .collect()
+}
