@@ -1,5 +1,6 @@
-//! Speed of the core on one thread: one right-hand-side evaluation, one RK4 step, and whole runs
-//! of the default preset.
+//! Speed of the core on one thread: one right-hand-side evaluation, one RK4 step, one
+//! exponential step and one linearisation for it, and whole runs of the default preset (with
+//! RK4 alone as well).
 //!
 //! Criterion reports the time of one 8 s run; the real-time factor is 8 s divided by it. The
 //! baseline in the same process is the same run without the dampers, so the ratio shows what
@@ -8,12 +9,13 @@
 mod support;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use mrarm::sim::exponential::Linearisation;
 use mrarm::sim::integrator::{rk4_step, Scratch};
 use mrarm::sim::rhs::Probe;
 use mrarm::sim::state::MAX_STATES;
 use mrarm::sim::{run, Model};
 use std::hint::black_box;
-use support::{busy_state, evaluate};
+use support::{busy_state, evaluate, held_state};
 
 fn model(overrides: &[&str]) -> Model {
     let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
@@ -37,6 +39,28 @@ fn parts(c: &mut Criterion) {
             black_box(s.y[0])
         })
     });
+    // the held swing after the step, where the exponential step takes over
+    let held = held_state(&m).unwrap();
+    let lin = Linearisation::at(&m, &held, m.dt).unwrap();
+    g.bench_function("one exponential step (the held arm, 6 s in)", |b| {
+        let mut dy = [0.0; MAX_STATES];
+        let mut p = Probe::default();
+        b.iter(|| {
+            let mut s = black_box(held);
+            evaluate(&m, &s, &mut dy, &mut p);
+            lin.step(&m, &mut s.y, &dy, &p);
+            black_box(s.y[0])
+        })
+    });
+    g.bench_function("one linearisation for the exponential step", |b| {
+        b.iter(|| {
+            black_box(
+                Linearisation::at(&m, black_box(&held), m.dt)
+                    .unwrap()
+                    .size(),
+            )
+        })
+    });
     g.finish();
 }
 
@@ -50,8 +74,10 @@ fn runs(c: &mut Criterion) {
             vec!["damper1.model=none", "damper2.model=none"],
         ),
         ("one-way coupling", vec!["sim.coupling=one-way"]),
+        ("mr dampers, RK4 alone (no exponential step)", vec![]),
     ] {
-        let m = model(&o);
+        let mut m = model(&o);
+        m.exponential = !name.contains("RK4 alone");
         g.bench_function(name, |b| {
             b.iter(|| black_box(run(m.clone(), false, &mut |_| {}).unwrap().summary.rms_d_c))
         });

@@ -1,6 +1,7 @@
 //! The default preset's speed as the fastest of many repetitions: one right-hand side 2.6 s in
-//! (on the step) and whole 8 s runs, each run with the robot's rest held (the default) and, in
-//! turn, integrated (`Model::hold_rest` off). On a shared machine, where criterion's means move
+//! (on the step) and whole 8 s runs, each run as it runs by default and, in turns, with the
+//! robot's rest integrated (`Model::hold_rest` off) and with RK4 alone (`Model::exponential`
+//! off). On a shared machine, where criterion's means move
 //! by a third between rounds, the fastest repetition is the steadiest figure to compare two
 //! builds by; run them in turns. `REPS` (default 150) sets the number of runs; overrides of the
 //! default preset may follow as arguments (`cargo run --release --example speed --
@@ -49,13 +50,18 @@ fn measure() -> Result<(), String> {
             t0.elapsed().as_secs_f64() / evaluations as f64
         })
         .collect();
-    // in turns with the rest held and integrated, so that the machine's noise meets both alike
-    let mut rms = [0.0; 2];
-    let mut per_run = [Vec::with_capacity(reps), Vec::with_capacity(reps)];
+    // in turns as it runs, with the rest integrated and with RK4 alone (no exponential step),
+    // so that the machine's noise meets all three alike
+    let mut rms = [0.0; 3];
+    let mut per_run = [(); 3].map(|_| Vec::with_capacity(reps));
     for _ in 0..reps {
-        for (k, hold) in [true, false].into_iter().enumerate() {
+        for (k, (hold, exponential)) in [(true, true), (false, true), (true, false)]
+            .into_iter()
+            .enumerate()
+        {
             let mut copy = m.clone();
             copy.hold_rest = hold;
+            copy.exponential = exponential;
             let t0 = Instant::now();
             rms[k] = run(copy, false, &mut |_| {})
                 .map_err(|e| e.to_string())?
@@ -71,10 +77,11 @@ fn measure() -> Result<(), String> {
         rhs_min * 1e9,
         rhs_median * 1e9
     );
-    let [held, integrated] = per_run;
+    let [held, integrated, rk4] = per_run;
     for (label, times, rms) in [
         ("", held, rms[0]),
         (", the rest integrated", integrated, rms[1]),
+        (", RK4 alone (no exponential step)", rk4, rms[2]),
     ] {
         let (run_min, run_median) = fastest_and_median(times);
         println!(

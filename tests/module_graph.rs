@@ -15,6 +15,7 @@ const LAYERS: [(&str, &[&str]); 6] = [
         &[
             "error",
             "math",
+            "phi",
             "budget",
             "spline",
             "random",
@@ -35,6 +36,7 @@ const LAYERS: [(&str, &[&str]); 6] = [
         "pipelines",
         &[
             "rhs",
+            "exponential",
             "integrator",
             "step_limit",
             "outputs",

@@ -11,6 +11,12 @@ use mrarm::sim::{Model, Simulation};
 /// Every output sample and every metric of `model` run with its rest held and integrated, and
 /// the number of steps held.
 fn held_and_integrated(model: &Model) -> u64 {
+    // RK4 alone in both: an integrated rest would take exponential steps (the dampers hold),
+    // whose linearisations then fall at other instants than the held run's, moving the outputs
+    // by 1e-8 of their range (tests/exponential.rs checks those against the reference)
+    let mut model = model.clone();
+    model.exponential = false;
+    let model = &model;
     let mut integrated = model.clone();
     integrated.hold_rest = false;
     let a = run(model.clone(), true, &mut |_| {}).expect("runs");

@@ -1,6 +1,6 @@
 //! What the speed measurements share (`benches/realtime.rs`, `benches/sweep.rs`, and
 //! `examples/speed.rs` and `examples/sweep_speed.rs`, which take this file by its path): the
-//! default preset with overrides, its busy state and one evaluation of the right-hand side there,
+//! default preset with overrides, its busy and its held states and one evaluation of the right-hand side there,
 //! and the sweeps' grid.
 
 // each bench and example takes what it needs of these
@@ -26,6 +26,14 @@ pub fn default_model(overrides: &[String]) -> Result<Model, String> {
 pub fn busy_state(m: &Model) -> Result<State, String> {
     let mut sim = Simulation::new(m.clone());
     sim.advance(2.6, &mut |_| {}).map_err(|e| e.to_string())?;
+    Ok(sim.state)
+}
+
+/// The state 6 s in, while the default preset's arm swings on its held dampers' pre-yield
+/// springs (the exponential step's, [`mrarm::sim::exponential`]).
+pub fn held_state(m: &Model) -> Result<State, String> {
+    let mut sim = Simulation::new(m.clone());
+    sim.advance(6.0, &mut |_| {}).map_err(|e| e.to_string())?;
     Ok(sim.state)
 }
 

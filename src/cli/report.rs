@@ -162,11 +162,16 @@ fn stiffness() -> SimResult<String> {
     Ok(out)
 }
 
+/// The reference step of [`accuracy`] [s], integrated by RK4 alone.
+const REFERENCE_DT: f64 = 2.5e-5;
+
 /// Convergence in the step on the default preset, sample by sample against a 2.5e-5 s reference.
 fn accuracy() -> SimResult<String> {
     let runs = |dt: Option<f64>| -> SimResult<(Vec<Sample>, crate::sim::metrics::Summary, f64)> {
         let o: Vec<String> = dt.map(|d| format!("sim.dt={d}")).into_iter().collect();
-        let model = load_model("default", &o)?;
+        let mut model = load_model("default", &o)?;
+        // the reference is RK4 throughout, independent of the exponential step
+        model.exponential = dt != Some(REFERENCE_DT);
         let step = model.dt;
         let r = run(model, true, &mut |_| {})?;
         Ok((r.samples, r.summary, step))
@@ -176,7 +181,7 @@ fn accuracy() -> SimResult<String> {
         &["control.current1=2".into(), "control.current2=2".into()],
     )?
     .dt;
-    let (reference, rs, _) = runs(Some(2.5e-5))?;
+    let (reference, rs, _) = runs(Some(REFERENCE_DT))?;
     let (_, _, auto) = runs(None)?;
     let mut out = String::new();
     let _ = writeln!(

@@ -37,6 +37,8 @@ fn summary_at(preset: &str, set: &[&str], dt: f64) -> SimResult<Summary> {
     let mut model = load_model(preset, &o)?;
     model.dt = dt;
     model.adaptive = false;
+    // RK4's own limits: the exponential step, which would take the held arm's steps, is off
+    model.exponential = false;
     Ok(run(model, false, &mut |_| {})?.summary)
 }
 

@@ -1,4 +1,5 @@
-//! Classical fourth-order Runge-Kutta on the used part of the state vector.
+//! Classical fourth-order Runge-Kutta on the used part of the state vector, and the exponential
+//! step that replaces it where the plant moves linearly ([`crate::sim::exponential`]).
 //!
 //! Why RK4 with a fixed largest step: the right-hand side has kinks (wheel meeting a step edge,
 //! track lift-off, the Bingham yield) where adaptive error control would shrink the step to
@@ -7,6 +8,7 @@
 //! accuracy at the default step is documented in `docs/accuracy.md`.
 
 use crate::sim::damper::DAMPER_SLOTS;
+use crate::sim::exponential::Linearisation;
 use crate::sim::plant::model::Model;
 use crate::sim::rhs::{rhs, stage_rates, Probe};
 use crate::sim::state::{State, MAX_STATES};
@@ -74,6 +76,32 @@ pub fn rk4_finish(model: &Model, state: &mut State, h: f64, sc: &mut Scratch) {
         model.dampers[k].project(&probe.damper[k], &mut state.y[o..o + DAMPER_SLOTS]);
     }
     state.t += h;
+}
+
+/// Completes an exponential step whose first stage [`first_stage`] has evaluated at `state`
+/// ([`crate::sim::exponential`]), when `lin` serves the step; returns false, with `state` as it
+/// was, when a damper's slider would end the step outside its held band
+/// ([`crate::sim::damper::HOLD_MARGIN`]): RK4 then takes the step and meets the slip.
+pub fn exponential_finish(
+    model: &Model,
+    state: &mut State,
+    h: f64,
+    lin: &Linearisation,
+    sc: &Scratch,
+) -> bool {
+    let start = state.y;
+    lin.step(model, &mut state.y, &sc.k[0], &sc.probe);
+    let lay = &model.layout;
+    let held = (0..2).all(|k| {
+        let o = lay.damper[k];
+        model.dampers[k].holds_linearly(&sc.probe.damper[k], &state.y[o..o + DAMPER_SLOTS])
+    });
+    if held {
+        state.t += h;
+    } else {
+        state.y = start;
+    }
+    held
 }
 
 /// Largest rate of change of any state component [its unit per second: m/s, m/s^2, A/s, K/s,

@@ -1,13 +1,16 @@
 //! The driver every front end shares: steps the model with controller samples and output
 //! samples falling exactly on step boundaries, holds a state at rest on level road
-//! ([`crate::sim::integrator::REST_LEVEL`]), and checks that the state stays finite. A
+//! ([`crate::sim::integrator::REST_LEVEL`]), takes the exponential step where the plant moves
+//! linearly ([`crate::sim::exponential`]) and RK4 elsewhere, and checks that the state stays
+//! finite. A
 //! constant law whose currents are commanded already is not sampled at all
 //! ([`crate::sim::control::Controller::holds`]): its samples would only cut the steps.
 
 use crate::sim::budget;
 use crate::sim::control::{Memory, Sensors};
 use crate::sim::error::{SimError, SimResult};
-use crate::sim::integrator::{first_stage, rk4_finish, Scratch};
+use crate::sim::exponential::Linearisation;
+use crate::sim::integrator::{exponential_finish, first_stage, rk4_finish, Scratch};
 use crate::sim::metrics::{Metrics, Summary};
 use crate::sim::outputs::Sample;
 use crate::sim::plant::model::Model;
@@ -32,6 +35,21 @@ pub const MAX_TIPPING_RATE: f64 = 10.0;
 /// held are the same as with a check of each step's own span.
 pub const LEVEL_LOOKAHEAD: f64 = 0.1;
 
+/// Least time [s] between two linearisations for the exponential step
+/// ([`crate::sim::exponential`]): one costs about as much as a few dozen RK4 steps (its
+/// central differences and the matrix function), so a state that leaves the anchor's
+/// neighbourhood is integrated by RK4 until this much time has passed, and twice as long again
+/// each time a linearisation served fewer than [`LINEARISATION_PAYS`] steps.
+pub const RELINEARISE_AFTER: f64 = 0.2;
+
+/// Exponential steps [-] after which a linearisation has paid for itself (about its cost in RK4
+/// steps, twice over).
+pub const LINEARISATION_PAYS: u64 = 100;
+
+/// Steps in a row [-] through which the plant must have moved linearly before a linearisation
+/// is taken: a slider that has just stopped slipping often slips again within a few steps.
+pub const SETTLED_STEPS: u64 = 5;
+
 /// A model, its state and the driver's bookkeeping.
 #[derive(Clone, Debug)]
 pub struct Simulation {
@@ -49,6 +67,19 @@ pub struct Simulation {
     /// No wider span is looked for before this time [s] once a look ahead found the input not
     /// level (near a protrusion every step then checks its own span only).
     level_retry: f64,
+    /// The linearisation the exponential steps take (none yet).
+    linear: Option<Linearisation>,
+    /// No linearisation is taken before this time [s] ([`RELINEARISE_AFTER`]).
+    linear_retry: f64,
+    /// The wait after the next linearisation [s] ([`RELINEARISE_AFTER`], doubled while
+    /// linearisations do not pay).
+    linear_wait: f64,
+    /// Steps taken by the exponential step so far.
+    exponential_steps: u64,
+    /// Exponential steps when the current linearisation was taken.
+    linear_since: u64,
+    /// Steps in a row through which the plant moved linearly.
+    linear_run: u64,
 }
 
 impl Simulation {
@@ -66,6 +97,12 @@ impl Simulation {
             rest_steps: 0,
             level: [f64::INFINITY, f64::NEG_INFINITY],
             level_retry: f64::NEG_INFINITY,
+            linear: None,
+            linear_retry: f64::NEG_INFINITY,
+            linear_wait: RELINEARISE_AFTER,
+            exponential_steps: 0,
+            linear_since: 0,
+            linear_run: 0,
         }
     }
 
@@ -85,6 +122,52 @@ impl Simulation {
             self.level_retry = t0 + LEVEL_LOOKAHEAD;
         }
         plant.input_level(model, t0, t1)
+    }
+
+    /// Whether the step from the state to `target` [s] may be exponential: the model allows it,
+    /// the plant moves linearly and its input is level over the step, and a linearisation serves
+    /// (taken here when none does, the plant has moved linearly for [`SETTLED_STEPS`] steps in a
+    /// row and the wait since the last one, [`RELINEARISE_AFTER`], has passed).
+    fn exponential_serves(&mut self, target: f64) -> bool {
+        let (model, t) = (&self.model, self.state.t);
+        let h = target - t;
+        if !(model.exponential
+            && model
+                .plant
+                .moves_linearly(model, &self.state, &self.scratch.probe)
+            && self.input_level(t, target))
+        {
+            self.linear_run = 0;
+            return false;
+        }
+        self.linear_run += 1;
+        let model = &self.model;
+        if let Some(lin) = &self.linear {
+            if lin.serves(model, &self.state, h) {
+                return true;
+            }
+        }
+        if t < self.linear_retry || self.linear_run < SETTLED_STEPS {
+            return false;
+        }
+        if self.linear.is_some() {
+            // the last one paid for itself, or the next waits longer
+            let served = self.exponential_steps - self.linear_since;
+            self.linear_wait = if served >= LINEARISATION_PAYS {
+                RELINEARISE_AFTER
+            } else {
+                2.0 * self.linear_wait
+            };
+        }
+        self.linear_retry = t + self.linear_wait;
+        self.linear_since = self.exponential_steps;
+        self.linear = Linearisation::at(model, &self.state, h);
+        self.linear.is_some()
+    }
+
+    /// Steps taken by the exponential step so far ([`crate::sim::exponential`]).
+    pub fn exponential_steps(&self) -> u64 {
+        self.exponential_steps
     }
 
     /// Makes the next output sample the first at or after `t` [s] (after the state was set by hand).
@@ -190,7 +273,15 @@ impl Simulation {
                 self.state.t = target;
                 continue;
             }
-            rk4_finish(&self.model, &mut self.state, target - t, &mut self.scratch);
+            let exponential = self.exponential_serves(target)
+                && self.linear.as_ref().is_some_and(|lin| {
+                    exponential_finish(&self.model, &mut self.state, target - t, lin, &self.scratch)
+                });
+            if exponential {
+                self.exponential_steps += 1;
+            } else {
+                rk4_finish(&self.model, &mut self.state, target - t, &mut self.scratch);
+            }
             self.state.t = target;
             check_state(&self.model, &self.state)?;
         }

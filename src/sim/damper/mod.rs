@@ -31,6 +31,11 @@ pub const SLOT_ENERGY: usize = 1;
 /// Slot of a Bingham damper's elastic pre-yield deflection [m].
 pub const SLOT_ELASTIC: usize = 3;
 
+/// Largest share of its limit `F_y / k_p` that a slider's elastic deflection may have for the
+/// damper to count as holding linearly [-] ([`Damper::holds_linearly`]), at a step's start and
+/// at its end (a step that ends beyond it is taken again by RK4, which meets the slip).
+pub const HOLD_MARGIN: f64 = 0.9;
+
 /// A plain hydraulic dashpot: the `[damperN]` key of `model = "viscous"`.
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
@@ -369,6 +374,35 @@ impl Damper {
         if out.elastic_limit > 0.0 {
             let e = &mut slots[SLOT_ELASTIC];
             *e = e.clamp(-out.elastic_limit, out.elastic_limit);
+        }
+    }
+
+    /// Whether the damper holds its joint and its force is linear in its states near the
+    /// evaluation `out` of its `slots`, as the exponential step needs
+    /// ([`crate::sim::exponential`]): an elastic-plastic MR damper whose slider holds, with its
+    /// deflection within [`HOLD_MARGIN`] of its limit, so that the joint moves by no more than
+    /// the pre-yield spring lets it. No damper and a dashpot leave the joint free to swing
+    /// (through the geometry's nonlinear terms); the regularised sign, the Maxwell, Bouc-Wen and
+    /// rotary models are not linear near rest.
+    pub fn holds_linearly(&self, out: &DamperOutput, slots: &[f64]) -> bool {
+        match &self.kind {
+            DamperKind::Bingham(b) if b.preyield_stiffness > 0.0 => {
+                slots[SLOT_ELASTIC].abs() <= HOLD_MARGIN * out.elastic_limit
+            }
+            _ => false,
+        }
+    }
+
+    /// Energy [J] stored in the pre-yield spring of an elastic-plastic MR damper whose slider
+    /// holds, `k_p e^2 / 2` for the deflection `e` in its `slots`; 0 for the other models
+    /// (the exponential step's, [`crate::sim::exponential`], which takes only held dampers).
+    pub fn stored_energy(&self, slots: &[f64]) -> f64 {
+        match &self.kind {
+            DamperKind::Bingham(b) if b.preyield_stiffness > 0.0 => {
+                let e = slots[SLOT_ELASTIC];
+                0.5 * b.preyield_stiffness * e * e
+            }
+            _ => 0.0,
         }
     }
 

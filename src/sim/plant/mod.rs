@@ -163,6 +163,18 @@ impl Plant {
         }
     }
 
+    /// Whether the plant moves linearly near `state`, evaluated in `p`, as the exponential step
+    /// needs ([`crate::sim::exponential`]): the robot without a prescribed motion, each contact
+    /// carrying at least [`robot::CONTACT_MARGIN`] of its static load and each damper holding
+    /// ([`Damper::holds_linearly`]). The input's levelness is the driver's to check
+    /// ([`Plant::input_level`]). The two-mass oscillator does not take the step.
+    pub fn moves_linearly(&self, model: &Model, state: &State, p: &Probe) -> bool {
+        match self {
+            Plant::Robot => robot::moves_linearly(model, state, p),
+            Plant::QuarterCar(_) => false,
+        }
+    }
+
     /// Moves the evaluation `p` of a state held at rest on level road ([`Plant::input_level`])
     /// to time `t` [s]: what a fresh evaluation there gives, since only where the plant is along
     /// the road has changed (the rates and every force are the same).

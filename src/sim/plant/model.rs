@@ -71,6 +71,10 @@ pub struct Model {
     /// Whether a state at rest on level road holds through its steps without integrating them
     /// ([`crate::sim::integrator::REST_LEVEL`]); on unless switched off by hand, for comparing.
     pub hold_rest: bool,
+    /// Whether a step through which the plant moves linearly on level road takes the exponential
+    /// step ([`crate::sim::exponential`]) instead of RK4; on unless switched off by hand, for
+    /// comparing.
+    pub exponential: bool,
     /// Output sample period [s].
     pub output_period: f64,
     /// The controller.
@@ -120,6 +124,7 @@ impl Model {
             dt: DEFAULT_DT,
             adaptive: s.sim.dt.is_none(),
             hold_rest: true,
+            exponential: true,
             output_period: 1.0 / s.sim.output_rate,
             controller: Controller::from_config(&s.control),
             cg_height: c.cg_height,

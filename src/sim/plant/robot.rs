@@ -201,6 +201,26 @@ pub fn probe_moved_to(model: &Model, t: f64, p: &mut Probe) {
     p.base.x = hinge_x(model.chassis.hinge, p.x_hull, p.theta_sc);
 }
 
+/// Smallest share of its static load that each contact must carry for the robot to count as
+/// moving linearly [-] ([`moves_linearly`]): far from lifting off over a step.
+pub const CONTACT_MARGIN: f64 = 0.5;
+
+/// Whether the robot moves linearly near `state`, evaluated in `p` (see
+/// [`crate::sim::plant::Plant::moves_linearly`]).
+pub fn moves_linearly(model: &Model, state: &State, p: &Probe) -> bool {
+    let lay = &model.layout;
+    let n = lay.wheels;
+    model.motion.is_none()
+        && p.contact[..n]
+            .iter()
+            .zip(&model.chassis.contact_static[..n])
+            .all(|(f, w)| *f >= CONTACT_MARGIN * w)
+        && (0..2).all(|k| {
+            let o = lay.damper[k];
+            model.dampers[k].holds_linearly(&p.damper[k], &state.y[o..o + DAMPER_SLOTS])
+        })
+}
+
 /// World x [m] of hinge A at hull-frame offset `(ax, az)` for the hull's CG at world x
 /// `x_hull` and `(sin, cos)` of its pitch.
 fn hinge_x([ax, az]: [f64; 2], x_hull: f64, (s, c): (f64, f64)) -> f64 {
