@@ -7,7 +7,7 @@
 //! steps at controller and output instants so that both fall exactly on step boundaries. The
 //! accuracy at the default step is documented in `docs/accuracy.md`.
 
-use crate::sim::damper::DAMPER_SLOTS;
+use crate::sim::damper::{DAMPER_SLOTS, HOLD_MARGIN};
 use crate::sim::exponential::Linearisation;
 use crate::sim::plant::model::Model;
 use crate::sim::rhs::{rhs, stage_rates, Probe};
@@ -94,7 +94,8 @@ pub fn exponential_finish(
     let lay = &model.layout;
     let held = (0..2).all(|k| {
         let o = lay.damper[k];
-        model.dampers[k].holds_linearly(&sc.probe.damper[k], &state.y[o..o + DAMPER_SLOTS])
+        let slots = &state.y[o..o + DAMPER_SLOTS];
+        model.dampers[k].holds_linearly(&sc.probe.damper[k], slots, HOLD_MARGIN)
     });
     if held {
         state.t += h;

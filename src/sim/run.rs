@@ -8,6 +8,7 @@
 
 use crate::sim::budget;
 use crate::sim::control::{Memory, Sensors};
+use crate::sim::damper::{HOLD_MARGIN, SETTLED_MARGIN};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::exponential::Linearisation;
 use crate::sim::integrator::{exponential_finish, first_stage, rk4_finish, Scratch};
@@ -127,14 +128,14 @@ impl Simulation {
     /// Whether the step from the state to `target` [s] may be exponential: the model allows it,
     /// the plant moves linearly and its input is level over the step, and a linearisation serves
     /// (taken here when none does, the plant has moved linearly for [`SETTLED_STEPS`] steps in a
-    /// row and the wait since the last one, [`RELINEARISE_AFTER`], has passed).
+    /// row and its sliders are within [`SETTLED_MARGIN`] of their limits, the wait since the last one, [`RELINEARISE_AFTER`], has passed and the run has at
+    /// least [`LINEARISATION_PAYS`] steps left).
     fn exponential_serves(&mut self, target: f64) -> bool {
         let (model, t) = (&self.model, self.state.t);
         let h = target - t;
+        let (state, probe) = (&self.state, &self.scratch.probe);
         if !(model.exponential
-            && model
-                .plant
-                .moves_linearly(model, &self.state, &self.scratch.probe)
+            && model.plant.moves_linearly(model, state, probe, HOLD_MARGIN)
             && self.input_level(t, target))
         {
             self.linear_run = 0;
@@ -147,7 +148,16 @@ impl Simulation {
                 return true;
             }
         }
-        if t < self.linear_retry || self.linear_run < SETTLED_STEPS {
+        // nor one that the run's end would cut short of paying for itself twice over
+        let left = model.scenario.sim.duration - t;
+        let settled = self.linear_run >= SETTLED_STEPS
+            && (model.plant).moves_linearly(
+                model,
+                &self.state,
+                &self.scratch.probe,
+                SETTLED_MARGIN,
+            );
+        if t < self.linear_retry || !settled || left < 2.0 * LINEARISATION_PAYS as f64 * h {
             return false;
         }
         if self.linear.is_some() {

@@ -36,6 +36,11 @@ pub const SLOT_ELASTIC: usize = 3;
 /// at its end (a step that ends beyond it is taken again by RK4, which meets the slip).
 pub const HOLD_MARGIN: f64 = 0.9;
 
+/// Largest share of its limit that a slider's elastic deflection may have when a linearisation
+/// for the exponential step is taken [-]: a slider nearer its limit often slips again within a
+/// few steps, before the linearisation has paid for itself.
+pub const SETTLED_MARGIN: f64 = 0.5;
+
 /// A plain hydraulic dashpot: the `[damperN]` key of `model = "viscous"`.
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
@@ -380,14 +385,15 @@ impl Damper {
     /// Whether the damper holds its joint and its force is linear in its states near the
     /// evaluation `out` of its `slots`, as the exponential step needs
     /// ([`crate::sim::exponential`]): an elastic-plastic MR damper whose slider holds, with its
-    /// deflection within [`HOLD_MARGIN`] of its limit, so that the joint moves by no more than
+    /// deflection within `margin` of its limit ([`HOLD_MARGIN`] for a step, [`SETTLED_MARGIN`]
+    /// for a new linearisation), so that the joint moves by no more than
     /// the pre-yield spring lets it. No damper and a dashpot leave the joint free to swing
     /// (through the geometry's nonlinear terms); the regularised sign, the Maxwell, Bouc-Wen and
     /// rotary models are not linear near rest.
-    pub fn holds_linearly(&self, out: &DamperOutput, slots: &[f64]) -> bool {
+    pub fn holds_linearly(&self, out: &DamperOutput, slots: &[f64], margin: f64) -> bool {
         match &self.kind {
             DamperKind::Bingham(b) if b.preyield_stiffness > 0.0 => {
-                slots[SLOT_ELASTIC].abs() <= HOLD_MARGIN * out.elastic_limit
+                slots[SLOT_ELASTIC].abs() <= margin * out.elastic_limit
             }
             _ => false,
         }
