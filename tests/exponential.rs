@@ -205,3 +205,58 @@ fn free_or_yielding_arms_take_rk4_steps() {
         assert_eq!(steps, 0, "{preset} {set:?}");
     }
 }
+
+/// A linearisation serves only its own command and step, and states near its anchor: not after
+/// the controller changed the current, at another step, or once the joints, the pitch or a
+/// damper's temperature moved past its bound.
+#[test]
+fn a_linearisation_serves_only_near_its_anchor() {
+    use mrarm::sim::exponential::{NEAR_ANGLE, NEAR_PITCH, NEAR_TEMPERATURE};
+    let model = preset_model("default", &[]);
+    let mut sim = Simulation::new(model.clone());
+    sim.advance(6.0, &mut |_| {}).expect("runs");
+    let (anchor, h) = (sim.state, model.dt);
+    let lin = Linearisation::at(&model, &anchor, h).expect("linearises");
+    let lay = &model.layout;
+    assert!(lin.serves(&model, &anchor, h));
+    let moved = |i: usize, by: f64| {
+        let mut s = anchor;
+        s.y[i] += by;
+        s
+    };
+    assert!(lin.serves(&model, &moved(lay.arm, 0.5 * NEAR_ANGLE), h));
+    let mut other = anchor;
+    other.command[0] += 0.01;
+    for (what, state, step) in [
+        ("another command", other, h),
+        ("another step", anchor, 0.5 * h),
+        ("q1 moved", moved(lay.arm, 2.0 * NEAR_ANGLE), h),
+        ("q2 moved", moved(lay.arm + 1, 2.0 * NEAR_ANGLE), h),
+        ("the pitch moved", moved(lay.hull + 1, 2.0 * NEAR_PITCH), h),
+        (
+            "damper 2 warmer",
+            moved(lay.damper[1], 2.0 * NEAR_TEMPERATURE),
+            h,
+        ),
+    ] {
+        assert!(!lin.serves(&model, &state, step), "{what}");
+    }
+}
+
+/// Only steps that resolve the fastest oscillation as the automatic step does are exponential:
+/// at 4 ms (the elbow's pre-yield spring at `omega dt = 1.54`, where a slider's swing could
+/// pass its limit inside a step and end back within it) the run is RK4's alone. Outputs that cut
+/// every other step short leave the linearisation of the full steps in place.
+#[test]
+fn long_or_cut_steps_keep_to_rk4_or_to_the_full_steps_linearisation() {
+    let mut long = preset_model("default", &["sim.output_rate=250"]);
+    long.dt = 4e-3;
+    long.adaptive = false;
+    let (_, steps) = samples(&long, true);
+    assert_eq!(steps, 0);
+    // at 300 Hz the steps alternate between 2 ms and 1.33 ms; the tail's 840 full steps stay
+    // exponential
+    let cut = preset_model("default", &["sim.output_rate=300"]);
+    let (_, steps) = samples(&cut, true);
+    assert!((700..=900).contains(&steps), "{steps} exponential steps");
+}

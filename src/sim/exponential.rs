@@ -18,7 +18,7 @@
 //!
 //! `J` comes from central differences of the right-hand side at the anchor; it serves while the
 //! state stays near the anchor ([`NEAR_ANGLE`], [`NEAR_RATE`], [`NEAR_PITCH`],
-//! [`NEAR_PITCH_RATE`]) and the command and the step stay the same (docs/accuracy.md, "The held arm's exponential step").
+//! [`NEAR_PITCH_RATE`], [`NEAR_TEMPERATURE`]) and the command and the step stay the same (docs/accuracy.md, "The held arm's exponential step").
 
 use crate::sim::damper::{DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
 use crate::sim::phi::{exp_phi1, Square, MAX_STRIDE, STRIDES};
@@ -49,6 +49,11 @@ pub const NEAR_RATE: f64 = 1e-2;
 /// contacts' and the springs' entries of 1e3 to 1e5 per second squared.
 pub const NEAR_PITCH_RATE: f64 = 1e-1;
 
+/// Farthest a damper's temperature may move from the anchor's [K]: its viscosity, which the
+/// viscous entries of `J` carry, changes by 2.5 % per kelvin by default (`thermal`), so by
+/// 0.25 % at this bound.
+pub const NEAR_TEMPERATURE: f64 = 0.1;
+
 /// Relative size of the central differences' steps [-] (of the component, or of its floor).
 const DIFFERENCE: f64 = 1e-6;
 
@@ -62,6 +67,11 @@ pub struct Linearisation {
     /// The components in `J`: the mechanical states and the dampers' own (their currents and
     /// deflections), less any that neither moves nor moves another.
     linear: Vec<usize>,
+    /// `linear` as runs of consecutive components: (first component, length), in order.
+    runs: Vec<(usize, usize)>,
+    /// The components left out of `J` as moving nothing and moved by nothing (an unused damper
+    /// slot): they advance by their rates, which are constant.
+    fixed: Vec<usize>,
     /// `h phi1(h J)` column by column (`m x m`, `m = linear.len()`), each column padded with
     /// zeros to `stride` entries: the step adds each column times one rate into an accumulator
     /// of that fixed length, which the compiler keeps in vector registers.
@@ -130,17 +140,32 @@ impl Linearisation {
                 }
             })
             .collect();
+        let fixed: Vec<usize> = candidates
+            .iter()
+            .filter(|i| !linear.contains(i))
+            .copied()
+            .collect();
+        let mut runs: Vec<(usize, usize)> = Vec::new();
+        for &i in &linear {
+            match runs.last_mut() {
+                Some((first, len)) if *first + *len == i => *len += 1,
+                _ => runs.push((i, 1)),
+            }
+        }
         Some(Linearisation {
             anchor: *state,
             h,
             linear,
+            runs,
+            fixed,
             phi,
             stride,
         })
     }
 
     /// Whether this linearisation serves a step of `h` [s] from `state`: the same command and
-    /// step, and the pitch, the joints and their rates near the anchor.
+    /// step, and the pitch, the joints, their rates and the dampers' temperatures near the
+    /// anchor.
     pub fn serves(&self, model: &Model, state: &State, h: f64) -> bool {
         if state.command != self.anchor.command || (h - self.h).abs() > 1e-9 * self.h {
             return false;
@@ -153,7 +178,11 @@ impl Linearisation {
             && near(lay.arm + 3, NEAR_RATE);
         let hull = lay.wheels == 0
             || (near(lay.hull + 1, NEAR_PITCH) && near(lay.hull_rate + 1, NEAR_PITCH_RATE));
-        joints && hull
+        let warmth = lay
+            .damper
+            .iter()
+            .all(|&o| near(o + SLOT_TEMPERATURE, NEAR_TEMPERATURE));
+        joints && hull && warmth
     }
 
     /// Advances `y` by this linearisation's step, given its rates `dy` there and the evaluation
@@ -166,9 +195,12 @@ impl Linearisation {
         p: &Probe,
     ) {
         let m = self.linear.len();
+        // the rates of the components in J, one run of consecutive components at a time
         let mut rates = [0.0; MAX_STATES];
-        for (r, &i) in rates.iter_mut().zip(&self.linear) {
-            *r = dy[i];
+        let mut at = 0;
+        for &(first, len) in &self.runs {
+            rates[at..at + len].copy_from_slice(&dy[first..first + len]);
+            at += len;
         }
         let lay = &model.layout;
         let stored = |y: &[f64; MAX_STATES], k: usize| {
@@ -185,8 +217,15 @@ impl Linearisation {
             32 => sum[..32].copy_from_slice(&accumulate::<32>(phi, rates)),
             _ => sum = accumulate::<MAX_STRIDE>(phi, rates),
         }
-        for (&i, s) in self.linear.iter().zip(sum.iter()) {
-            y[i] += s;
+        let mut at = 0;
+        for &(first, len) in &self.runs {
+            for (yi, s) in y[first..first + len].iter_mut().zip(&sum[at..at + len]) {
+                *yi += s;
+            }
+            at += len;
+        }
+        for &i in &self.fixed {
+            y[i] += self.h * dy[i];
         }
         for (k, &o) in lay.damper.iter().enumerate() {
             // the heat by its rate at the step's start; the absorbed energy as that heat (never

@@ -143,7 +143,7 @@ fn mul_rows<const P: usize>(l: &Square, r: &Square, out: &mut Square) {
     }
 }
 
-/// `(e^A, phi1(A))` of `a`; `None` when `a` has a non-finite entry.
+/// `(e^A, phi1(A))` of `a`; `None` when `a` or the result has a non-finite entry.
 pub fn exp_phi1(a: &Square) -> Option<(Square, Square)> {
     let n = a.n;
     if a.a.iter().any(|v| !v.is_finite()) {
@@ -179,7 +179,8 @@ pub fn exp_phi1(a: &Square) -> Option<(Square, Square)> {
     };
     undo(&mut e);
     undo(&mut p);
-    Some((e, p))
+    // entries near the largest float can overflow in the sums and the squarings
+    (e.a.iter().chain(&p.a).all(|v| v.is_finite())).then_some((e, p))
 }
 
 /// `sum_{k=0}^{13} B^k / (k + 1)!` grouped in powers of `B^4` (Paterson-Stockmeyer):
@@ -228,7 +229,7 @@ fn balance(a: &Square) -> Vec<f64> {
                     r += b.at(i, j).abs();
                 }
             }
-            if c == 0.0 || r == 0.0 {
+            if c == 0.0 || r == 0.0 || !(c + r).is_finite() {
                 continue;
             }
             let (sum, mut f) = (c + r, 1.0);

@@ -14,7 +14,7 @@ use crate::sim::exponential::Linearisation;
 use crate::sim::integrator::{exponential_finish, first_stage, rk4_finish, Scratch};
 use crate::sim::metrics::{Metrics, Summary};
 use crate::sim::outputs::Sample;
-use crate::sim::plant::model::Model;
+use crate::sim::plant::model::{Model, MAX_OMEGA_DT};
 use crate::sim::scenario::registry::key;
 use crate::sim::state::State;
 
@@ -43,9 +43,13 @@ pub const LEVEL_LOOKAHEAD: f64 = 0.1;
 /// each time a linearisation served fewer than [`LINEARISATION_PAYS`] steps.
 pub const RELINEARISE_AFTER: f64 = 0.2;
 
-/// Exponential steps [-] after which a linearisation has paid for itself (about its cost in RK4
-/// steps, twice over).
+/// Exponential steps [-] after which a linearisation has paid for itself: one costs what 60 to
+/// 90 exponential steps save against RK4 (by time and by instructions, docs/accuracy.md).
 pub const LINEARISATION_PAYS: u64 = 100;
+
+/// Longest wait between two linearisations [s] ([`RELINEARISE_AFTER`] doubled at most three
+/// times), so that a long run whose first linearisations did not pay still takes later ones.
+pub const LONGEST_WAIT: f64 = 8.0 * RELINEARISE_AFTER;
 
 /// Steps in a row [-] through which the plant must have moved linearly before a linearisation
 /// is taken: a slider that has just stopped slipping often slips again within a few steps.
@@ -126,11 +130,14 @@ impl Simulation {
     }
 
     /// Whether the step from the state to `target` [s] may be exponential: the model allows it,
-    /// the plant moves linearly and its input is level over the step, and a linearisation serves
-    /// (taken here when none does, the plant has moved linearly for [`SETTLED_STEPS`] steps in a
-    /// row and its sliders are within [`SETTLED_MARGIN`] of their limits, the wait since the last one, [`RELINEARISE_AFTER`], has passed and the run has at
-    /// least [`LINEARISATION_PAYS`] steps left).
-    fn exponential_serves(&mut self, target: f64) -> bool {
+    /// the plant moves linearly and its input is level over the step, and a linearisation serves.
+    /// A new one is taken here when none does, if the plant has moved linearly for
+    /// [`SETTLED_STEPS`] steps in a row with its sliders within [`SETTLED_MARGIN`] of their
+    /// limits, the wait since the last one ([`RELINEARISE_AFTER`]) has passed, the step is a
+    /// full one (`full_step` [s], the driver's step) that resolves the fastest oscillation as the
+    /// automatic step does ([`MAX_OMEGA_DT`]: a slider's swing past its limit then shows at a
+    /// step's end), and the run has twice [`LINEARISATION_PAYS`] steps left.
+    fn exponential_serves(&mut self, target: f64, full_step: f64) -> bool {
         let (model, t) = (&self.model, self.state.t);
         let h = target - t;
         let (state, probe) = (&self.state, &self.scratch.probe);
@@ -142,22 +149,19 @@ impl Simulation {
             return false;
         }
         self.linear_run += 1;
-        let model = &self.model;
+        let (model, state, probe) = (&self.model, &self.state, &self.scratch.probe);
         if let Some(lin) = &self.linear {
-            if lin.serves(model, &self.state, h) {
+            if lin.serves(model, state, h) {
                 return true;
             }
         }
-        // nor one that the run's end would cut short of paying for itself twice over
-        let left = model.scenario.sim.duration - t;
-        let settled = self.linear_run >= SETTLED_STEPS
-            && (model.plant).moves_linearly(
-                model,
-                &self.state,
-                &self.scratch.probe,
-                SETTLED_MARGIN,
-            );
-        if t < self.linear_retry || !settled || left < 2.0 * LINEARISATION_PAYS as f64 * h {
+        if t < self.linear_retry
+            || self.linear_run < SETTLED_STEPS
+            || h < full_step * (1.0 - 1e-6)
+            || model.scenario.sim.duration - t < 2.0 * LINEARISATION_PAYS as f64 * h
+            || h * model.fastest_rates().0 > MAX_OMEGA_DT
+            || !(model.plant).moves_linearly(model, state, probe, SETTLED_MARGIN)
+        {
             return false;
         }
         if self.linear.is_some() {
@@ -166,12 +170,12 @@ impl Simulation {
             self.linear_wait = if served >= LINEARISATION_PAYS {
                 RELINEARISE_AFTER
             } else {
-                2.0 * self.linear_wait
+                (2.0 * self.linear_wait).min(LONGEST_WAIT)
             };
         }
         self.linear_retry = t + self.linear_wait;
         self.linear_since = self.exponential_steps;
-        self.linear = Linearisation::at(model, &self.state, h);
+        self.linear = Linearisation::at(model, state, h);
         self.linear.is_some()
     }
 
@@ -283,7 +287,7 @@ impl Simulation {
                 self.state.t = target;
                 continue;
             }
-            let exponential = self.exponential_serves(target)
+            let exponential = self.exponential_serves(target, dt)
                 && self.linear.as_ref().is_some_and(|lin| {
                     exponential_finish(&self.model, &mut self.state, target - t, lin, &self.scratch)
                 });
