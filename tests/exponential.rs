@@ -34,6 +34,25 @@ fn worst(a: &[Sample], r: &[Sample], from: f64, value: impl Fn(&Sample) -> f64) 
         .fold(0.0, f64::max)
 }
 
+/// Asserts that in each of `checks` the worst difference of `exp` from the reference `r` at or
+/// after `from` [s] is at most `factor` times that of `rk4`.
+fn closer_than_rk4(
+    checks: &[Check],
+    exp: &[Sample],
+    rk4: &[Sample],
+    r: &[Sample],
+    from: f64,
+    factor: f64,
+) {
+    for (name, value) in checks {
+        let (by_exp, by_rk4) = (worst(exp, r, from, value), worst(rk4, r, from, value));
+        assert!(
+            by_exp <= factor * by_rk4,
+            "{name} from {from} s: exponential {by_exp:e}, RK4 {by_rk4:e} (allowed {factor}x)"
+        );
+    }
+}
+
 /// The default preset with RK4 at 25 us, RK4 alone.
 fn reference(model: &Model) -> Model {
     let mut fine = model.clone();
@@ -83,16 +102,7 @@ fn from_a_held_swing_the_exponential_step_follows_the_reference_closer_than_rk4(
         ("theta [rad]", &|s| s.theta),
         ("absorbed energy 1 [J]", &|s| s.energy[0]),
     ];
-    for (name, value) in checks {
-        let (by_exp, by_rk4) = (
-            worst(&exp, &reference, t0, value),
-            worst(&rk4, &reference, t0, value),
-        );
-        assert!(
-            by_exp <= 0.1 * by_rk4,
-            "{name} after {t0} s: exponential {by_exp:e}, RK4 {by_rk4:e}"
-        );
-    }
+    closer_than_rk4(&checks, &exp, &rk4, &reference, t0, 0.1);
 }
 
 /// The whole default run: the exponential step takes the held swing after the step (the last
@@ -122,16 +132,7 @@ fn the_default_run_takes_its_held_tail_exponentially() {
         ("absorbed energy 2 [J]", &|s| s.energy[1]),
         ("temperature 1 [degC]", &|s| s.temperature[0]),
     ];
-    for (name, value) in checks {
-        let (by_exp, by_rk4) = (
-            worst(&exp, &reference, 0.0, value),
-            worst(&rk4, &reference, 0.0, value),
-        );
-        assert!(
-            by_exp <= 1.01 * by_rk4,
-            "{name}: exponential {by_exp:e}, RK4 {by_rk4:e}"
-        );
-    }
+    closer_than_rk4(&checks, &exp, &rk4, &reference, 0.0, 1.01);
 }
 
 /// One exponential step from a state of the held swing against RK4 at 2 ms and RK4 at 25 us

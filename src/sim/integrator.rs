@@ -91,12 +91,7 @@ pub fn exponential_finish(
 ) -> bool {
     let start = state.y;
     lin.step(model, &mut state.y, &sc.k[0], &sc.probe);
-    let lay = &model.layout;
-    let held = (0..2).all(|k| {
-        let o = lay.damper[k];
-        let slots = &state.y[o..o + DAMPER_SLOTS];
-        model.dampers[k].holds_linearly(&sc.probe.damper[k], slots, HOLD_MARGIN)
-    });
+    let held = model.dampers_hold(&state.y, &sc.probe.damper, HOLD_MARGIN);
     if held {
         state.t += h;
     } else {

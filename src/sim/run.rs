@@ -2,8 +2,7 @@
 //! samples falling exactly on step boundaries, holds a state at rest on level road
 //! ([`crate::sim::integrator::REST_LEVEL`]), takes the exponential step where the plant moves
 //! linearly ([`crate::sim::exponential`]) and RK4 elsewhere, and checks that the state stays
-//! finite. A
-//! constant law whose currents are commanded already is not sampled at all
+//! finite. A constant law whose currents are commanded already is not sampled at all
 //! ([`crate::sim::control::Controller::holds`]): its samples would only cut the steps.
 
 use crate::sim::budget;
@@ -160,7 +159,8 @@ impl Simulation {
             || h < full_step * (1.0 - 1e-6)
             || model.scenario.sim.duration - t < 2.0 * LINEARISATION_PAYS as f64 * h
             || h * model.fastest_rates().0 > MAX_OMEGA_DT
-            || !(model.plant).moves_linearly(model, state, probe, SETTLED_MARGIN)
+            // the plant moves linearly (above): its sliders must also have settled
+            || !model.dampers_hold(&state.y, &probe.damper, SETTLED_MARGIN)
         {
             return false;
         }

@@ -6,7 +6,7 @@ use crate::sim::budget;
 use crate::sim::chassis::ChassisModel;
 use crate::sim::control::Controller;
 use crate::sim::damper::bingham::Geometry;
-use crate::sim::damper::{Damper, DamperKind};
+use crate::sim::damper::{Damper, DamperKind, DamperOutput, DAMPER_SLOTS};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::math::Libm;
 use crate::sim::motion::Motion;
@@ -162,6 +162,21 @@ impl Model {
             &format!("the step is {:.1e} s: shorten the run", model.dt),
         )?;
         Ok(model)
+    }
+
+    /// Whether both dampers hold linearly in the state `y`, evaluated in `out`, with their
+    /// deflections within `margin` of their limits ([`Damper::holds_linearly`]): what the
+    /// exponential step needs of them at a step's start and end ([`crate::sim::exponential`]).
+    pub fn dampers_hold(
+        &self,
+        y: &[f64; MAX_STATES],
+        out: &[DamperOutput; 2],
+        margin: f64,
+    ) -> bool {
+        (0..2).all(|k| {
+            let o = self.layout.damper[k];
+            self.dampers[k].holds_linearly(&out[k], &y[o..o + DAMPER_SLOTS], margin)
+        })
     }
 
     /// The fastest oscillation [rad/s] and the fastest decay rate [1/s] of the model's linear

@@ -208,13 +208,10 @@ pub const CONTACT_MARGIN: f64 = 0.5;
 /// Whether the robot moves linearly near `state`, evaluated in `p` (see
 /// [`crate::sim::plant::Plant::moves_linearly`]).
 pub fn moves_linearly(model: &Model, state: &State, p: &Probe, margin: f64) -> bool {
-    let lay = &model.layout;
-    let n = lay.wheels;
+    let n = model.layout.wheels;
     // the dampers first: while one slips (most of a moving run) nothing else is read
-    (0..2).all(|k| {
-        let o = lay.damper[k];
-        model.dampers[k].holds_linearly(&p.damper[k], &state.y[o..o + DAMPER_SLOTS], margin)
-    }) && model.motion.is_none()
+    model.dampers_hold(&state.y, &p.damper, margin)
+        && model.motion.is_none()
         && p.contact[..n]
             .iter()
             .zip(&model.chassis.contact_static[..n])
