@@ -6,7 +6,9 @@
 //! [`Libm`] methods instead (`x.lsin()` for `x.sin()`: an `l` for libm), which use the `libm`
 //! crate, the same code on every target. Exactly rounded operations (`+ - * /`, `sqrt`, `abs`,
 //! `floor`, `mul_add`) and `powi` (compiler-builtins on every target) need nothing.
-//! `scripts/wasm-check` compares every preset's output, native against wasm, byte for byte.
+//! `scripts/wasm-check` compares every preset's output, native against wasm, byte for byte. The
+//! sine and cosine of a small angle, which every evaluation of the robot takes three times, come
+//! from their Taylor series in plain arithmetic ([`SMALL_ANGLE`]), the same on every target.
 
 /// The core's elementary functions of an `f64`, through the `libm` crate.
 pub trait Libm: Sized {
@@ -14,7 +16,7 @@ pub trait Libm: Sized {
     fn lsin(self) -> Self;
     /// Cosine [rad].
     fn lcos(self) -> Self;
-    /// Sine and cosine [rad].
+    /// Sine and cosine [rad]; of a small angle ([`SMALL_ANGLE`]) by its Taylor series.
     fn lsin_cos(self) -> (Self, Self);
     /// Tangent [rad].
     fn ltan(self) -> Self;
@@ -48,7 +50,11 @@ impl Libm for f64 {
         libm::cos(self)
     }
     fn lsin_cos(self) -> (f64, f64) {
-        libm::sincos(self)
+        if self.abs() <= SMALL_ANGLE {
+            small_sin_cos(self)
+        } else {
+            libm::sincos(self)
+        }
     }
     fn ltan(self) -> f64 {
         libm::tan(self)
@@ -82,5 +88,68 @@ impl Libm for f64 {
     }
     fn lhypot(self, y: f64) -> f64 {
         libm::hypot(self, y)
+    }
+}
+
+/// Largest angle [rad] whose sine and cosine [`Libm::lsin_cos`] takes from their Taylor series
+/// ([`small_sin_cos`]) rather than from libm: the robot's pitch and joint deviations, which
+/// every evaluation of its right-hand side needs, stay below it in the presets' runs (pitch
+/// up to 0.11 rad, joints up to 0.05 rad with the chassis, 0.23 rad on the measured motion).
+pub const SMALL_ANGLE: f64 = 0.25;
+
+/// Sine and cosine of `|x| <=` [`SMALL_ANGLE`] by their Taylor series to `x^11` and `x^12`,
+/// in about half the operations of libm's kernels, which serve every angle: the first omitted
+/// terms, `x^13 / 13!` and `x^14 / 14!`, are below 3e-18 and 5e-20 at the largest angle, a
+/// small part of the results' last bit: both are within one unit in the last place of libm's
+/// (the same double for 97 % of the angles in the tests).
+#[inline(always)]
+fn small_sin_cos(x: f64) -> (f64, f64) {
+    let z = x * x;
+    let sin = x + x
+        * z
+        * (-1.0 / 6.0
+            + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362_880.0 - z / 39_916_800.0))));
+    let cos = 1.0
+        + z * (-0.5
+            + z * (1.0 / 24.0
+                + z * (-1.0 / 720.0
+                    + z * (1.0 / 40_320.0 + z * (-1.0 / 3_628_800.0 + z / 479_001_600.0)))));
+    (sin, cos)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Doubles from `a` to `b` of the same sign: their distance in units in the last place.
+    fn ulps(a: f64, b: f64) -> u64 {
+        assert_eq!(a.is_sign_negative(), b.is_sign_negative(), "{a} {b}");
+        a.to_bits().abs_diff(b.to_bits())
+    }
+
+    /// The series agrees with libm's sine and cosine to one unit in the last place over the
+    /// angles it serves, both signs and the edge, and libm takes over beyond it.
+    #[test]
+    fn small_angles_match_libm_to_one_ulp() {
+        let n = 20_000;
+        let mut worst = [0u64; 2];
+        let mut same = 0;
+        for k in 0..=n {
+            let x = SMALL_ANGLE * (2.0 * k as f64 / n as f64 - 1.0);
+            let (s, c) = x.lsin_cos();
+            let (ws, wc) = (libm::sin(x), libm::cos(x));
+            worst[0] = worst[0].max(ulps(s, ws));
+            worst[1] = worst[1].max(ulps(c, wc));
+            same += usize::from(s == ws && c == wc);
+        }
+        assert!(worst[0] <= 1 && worst[1] <= 1, "worst {worst:?} ulp");
+        // most results are the very same double
+        assert!(same > n * 9 / 10, "{same} of {n} the same bits");
+        assert_eq!(0.0f64.lsin_cos(), (0.0, 1.0));
+        for x in [0.2501, -0.5, 1.0, 3.0, 1e3] {
+            assert_eq!(x.lsin_cos(), libm::sincos(x), "{x}");
+        }
+        let (s, c) = f64::NAN.lsin_cos();
+        assert!(s.is_nan() && c.is_nan());
     }
 }
