@@ -97,24 +97,27 @@ impl Libm for f64 {
 /// up to 0.11 rad, joints up to 0.05 rad with the chassis, 0.23 rad on the measured motion).
 pub const SMALL_ANGLE: f64 = 0.25;
 
-/// Sine and cosine of `|x| <=` [`SMALL_ANGLE`] by their Taylor series to `x^11` and `x^12`,
-/// in about half the operations of libm's kernels, which serve every angle: the first omitted
-/// terms, `x^13 / 13!` and `x^14 / 14!`, are below 3e-18 and 5e-20 at the largest angle, a
-/// small part of the results' last bit: both are within one unit in the last place of libm's
-/// (the same double for 97 % of the angles in the tests).
+/// Sine and cosine of `|x| <=` [`SMALL_ANGLE`] by their Taylor series to `x^11` and `x^12`:
+/// the first omitted terms, `x^13 / 13!` and `x^14 / 14!`, are below 3e-18 and 5e-20 at the
+/// largest angle, a small part of the results' last bit, and both come within one unit in the
+/// last place of libm's (the same double for 97 % of the angles in the tests). The series in
+/// `z = x^2` are summed in pairs of terms (Estrin's scheme), so that the evaluation waits for
+/// about half as many operations one after the other as in nested form: the right-hand side
+/// waits for these sines and cosines before the arm's pose, the dampers' strokes and the
+/// accelerations. It takes fewer operations than libm's kernels, which serve every angle.
 #[inline(always)]
 fn small_sin_cos(x: f64) -> (f64, f64) {
     let z = x * x;
-    let sin = x + x
-        * z
-        * (-1.0 / 6.0
-            + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362_880.0 - z / 39_916_800.0))));
-    let cos = 1.0
-        + z * (-0.5
-            + z * (1.0 / 24.0
-                + z * (-1.0 / 720.0
-                    + z * (1.0 / 40_320.0 + z * (-1.0 / 3_628_800.0 + z / 479_001_600.0)))));
-    (sin, cos)
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    // sin x = x + x z (-1/3! + z/5! - z^2/7! + z^3/9! - z^4/11!)
+    let sin_tail = (-1.0 / 6.0 + z * (1.0 / 120.0))
+        + z2 * ((-1.0 / 5040.0 + z * (1.0 / 362_880.0)) + z2 * (-1.0 / 39_916_800.0));
+    // cos x = 1 + z (-1/2! + z/4! - z^2/6! + z^3/8! - z^4/10! + z^5/12!)
+    let cos_tail = (-0.5 + z * (1.0 / 24.0))
+        + z2 * (-1.0 / 720.0 + z * (1.0 / 40_320.0))
+        + z4 * (-1.0 / 3_628_800.0 + z * (1.0 / 479_001_600.0));
+    (x + (x * z) * sin_tail, 1.0 + z * cos_tail)
 }
 
 #[cfg(test)]
