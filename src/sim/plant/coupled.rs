@@ -98,11 +98,14 @@ pub fn coupled_accelerations(
 /// lower triangle is read, by blocks: with the hull block `A` (rows and columns `z`, `theta`), the
 /// arm block `C` (`q1`, `q2`) and their coupling `B` (rows `q`, columns `z`, `theta`), the Schur
 /// complement `S = C - B A^-1 B^T` gives `x_arm = S^-1 (r_arm - B A^-1 r_hull)` and
-/// `x_hull = A^-1 (r_hull - B^T x_arm)`, each 2x2 inverse by its determinant. No allocation, no
-/// square roots and two reciprocals, one after the other, on the critical path of an evaluation
-/// (a factorisation of the whole matrix has four). No pivoting: the mass matrix of point masses
-/// on a rigid hull is positive definite. Should rounding ever make a block's pivot or determinant
-/// non-positive, nalgebra's LU of the full matrix takes over.
+/// `x_hull = A^-1 (r_hull - B^T x_arm)`. Each 2x2 inverse is an adjugate over a determinant, and
+/// the arm's part is solved as `(det(A) S) x_arm = det(A) (r_arm - B A^-1 r_hull)`, both sides
+/// through `A`'s adjugate: `x_arm` waits for one division, `1 / det(det(A) S)`, while
+/// `1 / det(A)` is taken alongside for `x_hull` (through `A^-1` the two divisions come one
+/// after the other, a factorisation of the whole matrix has four). No allocation, no square
+/// roots, no pivoting: the mass matrix of point masses on a rigid hull is positive definite.
+/// Should rounding ever make a block's pivot or determinant non-positive, nalgebra's LU of the
+/// full matrix takes over.
 fn solve4(m: &[[f64; 4]; 4], r: [f64; 4]) -> [f64; 4] {
     let (a00, a10, a11) = (m[0][0], m[1][0], m[1][1]);
     let det_a = a00 * a11 - a10 * a10;
@@ -110,34 +113,31 @@ fn solve4(m: &[[f64; 4]; 4], r: [f64; 4]) -> [f64; 4] {
         return solve4_lu(m, r);
     }
     let inv_det_a = 1.0 / det_a;
-    // A^-1 = [[a11, -a10], [-a10, a00]] / det_a
-    let inv_a = |u: [f64; 2]| {
-        [
-            (a11 * u[0] - a10 * u[1]) * inv_det_a,
-            (a00 * u[1] - a10 * u[0]) * inv_det_a,
-        ]
-    };
+    // adj(A) u = det(A) A^-1 u, with adj(A) = [[a11, -a10], [-a10, a00]]
+    let adj_a = |u: [f64; 2]| [a11 * u[0] - a10 * u[1], a00 * u[1] - a10 * u[0]];
     let b = [[m[2][0], m[2][1]], [m[3][0], m[3][1]]];
-    // W = A^-1 B^T, column k for row k of B
-    let w = [inv_a(b[0]), inv_a(b[1])];
-    let s00 = m[2][2] - (b[0][0] * w[0][0] + b[0][1] * w[0][1]);
-    let s10 = m[3][2] - (b[1][0] * w[0][0] + b[1][1] * w[0][1]);
-    let s11 = m[3][3] - (b[1][0] * w[1][0] + b[1][1] * w[1][1]);
+    // W = adj(A) B^T, column k for row k of B
+    let w = [adj_a(b[0]), adj_a(b[1])];
+    // det(A) S = det(A) C - B W
+    let s00 = det_a * m[2][2] - (b[0][0] * w[0][0] + b[0][1] * w[0][1]);
+    let s10 = det_a * m[3][2] - (b[1][0] * w[0][0] + b[1][1] * w[0][1]);
+    let s11 = det_a * m[3][3] - (b[1][0] * w[1][0] + b[1][1] * w[1][1]);
     let det_s = s00 * s11 - s10 * s10;
     if !(s00 > 0.0 && det_s > 0.0) {
         return solve4_lu(m, r);
     }
-    let y = inv_a([r[0], r[1]]);
+    // det(A) A^-1 r_hull, and det(A) (r_arm - B A^-1 r_hull)
+    let y = adj_a([r[0], r[1]]);
     let g = [
-        r[2] - (b[0][0] * y[0] + b[0][1] * y[1]),
-        r[3] - (b[1][0] * y[0] + b[1][1] * y[1]),
+        det_a * r[2] - (b[0][0] * y[0] + b[0][1] * y[1]),
+        det_a * r[3] - (b[1][0] * y[0] + b[1][1] * y[1]),
     ];
     let inv_det_s = 1.0 / det_s;
     let x2 = (s11 * g[0] - s10 * g[1]) * inv_det_s;
     let x3 = (s00 * g[1] - s10 * g[0]) * inv_det_s;
     [
-        y[0] - (w[0][0] * x2 + w[1][0] * x3),
-        y[1] - (w[0][1] * x2 + w[1][1] * x3),
+        (y[0] - (w[0][0] * x2 + w[1][0] * x3)) * inv_det_a,
+        (y[1] - (w[0][1] * x2 + w[1][1] * x3)) * inv_det_a,
         x2,
         x3,
     ]
