@@ -208,21 +208,13 @@ impl Linearisation {
             model.dampers[k].stored_energy(&y[o..o + DAMPER_SLOTS])
         };
         let stored_before = [stored(y, 0), stored(y, 1)];
-        let (phi, rates) = (&self.phi[..], &rates[..m]);
-        let mut sum = [0.0; MAX_STRIDE];
+        let rates = &rates[..m];
         match self.stride {
-            8 => sum[..8].copy_from_slice(&accumulate::<8>(phi, rates)),
-            16 => sum[..16].copy_from_slice(&accumulate::<16>(phi, rates)),
-            24 => sum[..24].copy_from_slice(&accumulate::<24>(phi, rates)),
-            32 => sum[..32].copy_from_slice(&accumulate::<32>(phi, rates)),
-            _ => sum = accumulate::<MAX_STRIDE>(phi, rates),
-        }
-        let mut at = 0;
-        for &(first, len) in &self.runs {
-            for (yi, s) in y[first..first + len].iter_mut().zip(&sum[at..at + len]) {
-                *yi += s;
-            }
-            at += len;
+            8 => self.add_products::<8>(y, rates),
+            16 => self.add_products::<16>(y, rates),
+            24 => self.add_products::<24>(y, rates),
+            32 => self.add_products::<32>(y, rates),
+            _ => self.add_products::<MAX_STRIDE>(y, rates),
         }
         for &i in &self.fixed {
             y[i] += self.h * dy[i];
@@ -233,6 +225,19 @@ impl Linearisation {
             y[o + SLOT_TEMPERATURE] += self.h * dy[o + SLOT_TEMPERATURE];
             y[o + SLOT_ENERGY] +=
                 self.h * p.damper[k].dissipated + (stored(y, k) - stored_before[k]);
+        }
+    }
+
+    /// Adds `h phi1(h J) rates` to the components of `y` in J, for columns of `P` entries.
+    #[inline(always)]
+    fn add_products<const P: usize>(&self, y: &mut [f64; MAX_STATES], rates: &[f64]) {
+        let sum = accumulate::<P>(&self.phi, rates);
+        let mut at = 0;
+        for &(first, len) in &self.runs {
+            for (yi, s) in y[first..first + len].iter_mut().zip(&sum[at..at + len]) {
+                *yi += s;
+            }
+            at += len;
         }
     }
 
