@@ -21,7 +21,7 @@
 //! [`NEAR_PITCH_RATE`], [`NEAR_TEMPERATURE`]) and the command and the step stay the same (docs/accuracy.md, "The held arm's exponential step").
 
 use crate::sim::damper::{DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
-use crate::sim::phi::{exp_phi1, Square, MAX_STRIDE, STRIDES};
+use crate::sim::phi::{exp_phi1, Square, MAX_STRIDE};
 use crate::sim::plant::model::Model;
 use crate::sim::rhs::{stage_rates, Probe};
 use crate::sim::state::{State, MAX_STATES};
@@ -57,6 +57,9 @@ pub const NEAR_TEMPERATURE: f64 = 0.1;
 /// Relative size of the central differences' steps [-] (of the component, or of its floor).
 const DIFFERENCE: f64 = 1e-6;
 
+/// A state component with the index of its column among the central differences.
+type Indexed = (usize, usize);
+
 /// A linearisation of a model's right-hand side at an anchor, for steps of one length.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Linearisation {
@@ -76,7 +79,7 @@ pub struct Linearisation {
     /// zeros to `stride` entries: the step adds each column times one rate into an accumulator
     /// of that fixed length, which the compiler keeps in vector registers.
     phi: Vec<f64>,
-    /// Length of each stored column, `m` rounded up to one of [`STRIDES`].
+    /// Length of each stored column, `m` rounded up to one of [`crate::sim::phi::STRIDES`].
     stride: usize,
 }
 
@@ -107,29 +110,26 @@ impl Linearisation {
             let column: Vec<f64> = (0..n).map(|i| (up[i] - down[i]) / (2.0 * d)).collect();
             columns.push(column);
         }
-        // a component whose row and column are zero (an unused damper slot) stays out
-        let linear: Vec<usize> = candidates
+        // a component whose row and column are zero (an unused damper slot) stays out of J;
+        // each component with the index of its column among the differences
+        let moves = |c: usize, i: usize| {
+            columns[c].iter().any(|v| *v != 0.0) || columns.iter().any(|column| column[i] != 0.0)
+        };
+        let (linear, fixed): (Vec<Indexed>, Vec<Indexed>) = candidates
             .iter()
+            .copied()
             .enumerate()
-            .filter(|&(c, &i)| {
-                columns[c].iter().any(|v| *v != 0.0)
-                    || candidates
-                        .iter()
-                        .enumerate()
-                        .any(|(c2, _)| columns[c2][i] != 0.0)
-            })
-            .map(|(_, &i)| i)
-            .collect();
+            .partition(|&(c, i)| moves(c, i));
         let m = linear.len();
         let mut hj = Square::zeros(m);
-        for (cj, &j) in linear.iter().enumerate() {
-            let column = &columns[candidates.iter().position(|&c| c == j)?];
-            for (ci, &i) in linear.iter().enumerate() {
-                hj.set(ci, cj, h * column[i]);
+        for (cj, &(c, _)) in linear.iter().enumerate() {
+            for (ci, &(_, i)) in linear.iter().enumerate() {
+                hj.set(ci, cj, h * columns[c][i]);
             }
         }
         let (_, phi) = exp_phi1(&hj)?;
-        let stride = STRIDES.into_iter().find(|&s| s >= m)?;
+        // columns padded as J's rows are
+        let stride = hj.stride;
         let phi = (0..m * stride)
             .map(|k| {
                 let (i, j) = (k % stride, k / stride);
@@ -140,11 +140,8 @@ impl Linearisation {
                 }
             })
             .collect();
-        let fixed: Vec<usize> = candidates
-            .iter()
-            .filter(|i| !linear.contains(i))
-            .copied()
-            .collect();
+        let linear: Vec<usize> = linear.into_iter().map(|(_, i)| i).collect();
+        let fixed: Vec<usize> = fixed.into_iter().map(|(_, i)| i).collect();
         let mut runs: Vec<(usize, usize)> = Vec::new();
         for &i in &linear {
             match runs.last_mut() {
