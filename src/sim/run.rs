@@ -7,7 +7,7 @@
 
 use crate::sim::budget;
 use crate::sim::control::{Memory, Sensors};
-use crate::sim::damper::{HOLD_MARGIN, SETTLED_MARGIN};
+use crate::sim::damper::SETTLED_MARGIN;
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::exponential::Linearisation;
 use crate::sim::integrator::{exponential_finish, first_stage, rk4_finish, Scratch};
@@ -141,7 +141,7 @@ impl Simulation {
         let h = target - t;
         let (state, probe) = (&self.state, &self.scratch.probe);
         if !(model.exponential
-            && model.plant.moves_linearly(model, state, probe, HOLD_MARGIN)
+            && model.plant.moves_linearly(model, state, probe)
             && self.input_level(t, target))
         {
             self.linear_run = 0;

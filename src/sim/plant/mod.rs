@@ -166,11 +166,12 @@ impl Plant {
     /// Whether the plant moves linearly near `state`, evaluated in `p`, as the exponential step
     /// needs ([`crate::sim::exponential`]): the robot without a prescribed motion, each contact
     /// carrying at least [`robot::CONTACT_MARGIN`] of its static load and each damper holding
-    /// within `margin` of its limit ([`Damper::holds_linearly`]). The input's levelness is the driver's to check
-    /// ([`Plant::input_level`]). The two-mass oscillator does not take the step.
-    pub fn moves_linearly(&self, model: &Model, state: &State, p: &Probe, margin: f64) -> bool {
+    /// within [`crate::sim::damper::HOLD_MARGIN`] of its limit ([`Damper::holds_linearly`]).
+    /// The input's levelness is the driver's to check ([`Plant::input_level`]). The two-mass
+    /// oscillator does not take the step.
+    pub fn moves_linearly(&self, model: &Model, state: &State, p: &Probe) -> bool {
         match self {
-            Plant::Robot => robot::moves_linearly(model, state, p, margin),
+            Plant::Robot => robot::moves_linearly(model, state, p),
             Plant::QuarterCar(_) => false,
         }
     }

@@ -5,7 +5,7 @@
 use super::Probe;
 use crate::sim::control::laws::DamperView;
 use crate::sim::control::Sensors;
-use crate::sim::damper::{DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
+use crate::sim::damper::{DAMPER_SLOTS, HOLD_MARGIN, SLOT_ENERGY, SLOT_TEMPERATURE};
 use crate::sim::math::Libm;
 use crate::sim::motion::BaseMotion;
 use crate::sim::plant::coupled::{coupled_accelerations, Angles};
@@ -207,10 +207,10 @@ pub const CONTACT_MARGIN: f64 = 0.5;
 
 /// Whether the robot moves linearly near `state`, evaluated in `p` (see
 /// [`crate::sim::plant::Plant::moves_linearly`]).
-pub fn moves_linearly(model: &Model, state: &State, p: &Probe, margin: f64) -> bool {
+pub fn moves_linearly(model: &Model, state: &State, p: &Probe) -> bool {
     let n = model.layout.wheels;
     // the dampers first: while one slips (most of a moving run) nothing else is read
-    model.dampers_hold(&state.y, &p.damper, margin)
+    model.dampers_hold(&state.y, &p.damper, HOLD_MARGIN)
         && model.motion.is_none()
         && p.contact[..n]
             .iter()
