@@ -194,3 +194,25 @@ fn a_held_evaluation_moved_along_the_road_is_a_fresh_one() {
         }
     }
 }
+
+#[test]
+fn a_held_sample_moved_along_the_road_is_a_fresh_one() {
+    // a held state's samples come from its first evaluation moved along the road
+    // (`Plant::probe_moved_to`): each must be, to the bit, the sample of a fresh evaluation there
+    for preset in ["default", "quarter-car", "full-current"] {
+        let m = preset_model(preset, &[]);
+        let mut sim = Simulation::new(m.clone());
+        let mut last = None;
+        for t in [0.1, 0.5, 1.0, 1.5] {
+            sim.advance(t, &mut |s| last = Some(*s)).expect("runs");
+            let streamed = last.expect("a sample");
+            assert_eq!(streamed.t, sim.time(), "{preset} at {t} s");
+            assert!(sim.rest_steps() > 0, "{preset} at {t} s: nothing held");
+            assert_eq!(
+                format!("{streamed:?}"),
+                format!("{:?}", sim.sample()),
+                "{preset} at {t} s"
+            );
+        }
+    }
+}

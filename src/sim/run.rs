@@ -239,10 +239,8 @@ impl Simulation {
             let mut next_ctrl = self.state.samples as f64 * t_ctrl;
             if model.controller.holds(self.state.command) {
                 // its samples change nothing: they cut no steps, and the count moves on with t
-                self.state.samples = self
-                    .state
-                    .samples
-                    .max(((t + eps) / t_ctrl).floor() as u64 + 1);
+                // (t >= 0: the conversion's truncation is the floor, without a call for it)
+                self.state.samples = self.state.samples.max(((t + eps) / t_ctrl) as u64 + 1);
                 next_ctrl = f64::INFINITY;
             }
             while next_ctrl <= t + eps {

@@ -168,6 +168,12 @@ impl Bingham {
         self.force_in(&self.geometry(), v, tau, eta)
     }
 
+    /// Whether the damper has the elastic-plastic pre-yield element (`preyield_stiffness > 0`):
+    /// a slider that holds below yield instead of the regularised sign.
+    pub fn is_elastic_plastic(&self) -> bool {
+        self.preyield_stiffness > 0.0
+    }
+
     /// [`Bingham::force_at`] with the damper's [`Geometry`] computed already.
     pub fn force_in(&self, g: &Geometry, v: f64, tau: f64, eta: f64) -> f64 {
         let plastic = yield_force_in(g, v, eta, tau) + self.seal_friction;

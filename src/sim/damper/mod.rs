@@ -320,7 +320,7 @@ impl Damper {
                 let tau = b
                     .fluid
                     .yield_stress_memo(b.field(i), &mut memo.yield_stress);
-                if b.preyield_stiffness > 0.0 {
+                if b.is_elastic_plastic() {
                     let el = b.elastic_force_in(geometry, v, s[SLOT_ELASTIC], tau, eta);
                     ds[SLOT_ELASTIC] = el.rate;
                     stored_rate = el.stored;
@@ -382,6 +382,15 @@ impl Damper {
         }
     }
 
+    /// The elastic-plastic MR damper's parameters ([`Bingham::is_elastic_plastic`]); `None` for
+    /// every other model.
+    pub fn elastic_plastic(&self) -> Option<&Bingham> {
+        match &self.kind {
+            DamperKind::Bingham(b) if b.is_elastic_plastic() => Some(b),
+            _ => None,
+        }
+    }
+
     /// Whether the damper holds its joint and its force is linear in its states near the
     /// evaluation `out` of its `slots`, as the exponential step needs
     /// ([`crate::sim::exponential`]): an elastic-plastic MR damper whose slider holds, with its
@@ -391,25 +400,17 @@ impl Damper {
     /// (through the geometry's nonlinear terms); the regularised sign, the Maxwell, Bouc-Wen and
     /// rotary models are not linear near rest.
     pub fn holds_linearly(&self, out: &DamperOutput, slots: &[f64], margin: f64) -> bool {
-        match &self.kind {
-            DamperKind::Bingham(b) if b.preyield_stiffness > 0.0 => {
-                slots[SLOT_ELASTIC].abs() <= margin * out.elastic_limit
-            }
-            _ => false,
-        }
+        self.elastic_plastic().is_some() && slots[SLOT_ELASTIC].abs() <= margin * out.elastic_limit
     }
 
     /// Energy [J] stored in the pre-yield spring of an elastic-plastic MR damper whose slider
     /// holds, `k_p e^2 / 2` for the deflection `e` in its `slots`; 0 for the other models
     /// (the exponential step's, [`crate::sim::exponential`], which takes only held dampers).
     pub fn stored_energy(&self, slots: &[f64]) -> f64 {
-        match &self.kind {
-            DamperKind::Bingham(b) if b.preyield_stiffness > 0.0 => {
-                let e = slots[SLOT_ELASTIC];
-                0.5 * b.preyield_stiffness * e * e
-            }
-            _ => 0.0,
-        }
+        self.elastic_plastic().map_or(0.0, |b| {
+            let e = slots[SLOT_ELASTIC];
+            0.5 * b.preyield_stiffness * e * e
+        })
     }
 
     /// Electrical power of the coil [W] at effective current `i` [A].

@@ -202,7 +202,7 @@ impl Model {
             DamperKind::None => (0.0, 0.0),
             DamperKind::BoucWen(bw) => (bw.constant_rate(bw.driver_gain * i_max), 0.0),
             DamperKind::Viscous(c) => (c.damping * hot * lever2 / inertia_k, 0.0),
-            DamperKind::Bingham(b) if b.preyield_stiffness > 0.0 => {
+            DamperKind::Bingham(b) if b.is_elastic_plastic() => {
                 // the pre-yield spring on the joint, and the viscous term when it yields
                 let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
                 (
@@ -253,7 +253,7 @@ impl Model {
             let n = need(self.damper_rates(k));
             if n > best.0 {
                 let key = match &self.dampers[k].kind {
-                    DamperKind::Bingham(b) if b.preyield_stiffness > 0.0 => "preyield_stiffness",
+                    DamperKind::Bingham(b) if b.is_elastic_plastic() => "preyield_stiffness",
                     DamperKind::Bingham(_) => "smooth_velocity",
                     DamperKind::RotaryShear(_) => "shear_smooth_rate",
                     DamperKind::Maxwell(_) => "series_stiffness",
