@@ -229,3 +229,17 @@ fn the_pad_profile_holds_along_the_whole_road_and_is_exactly_flat_out_of_reach()
         }
     }
 }
+
+#[test]
+fn the_two_mass_oscillators_steep_wheel_is_warned_about_with_its_own_key() {
+    // its wheel has no track pad: the hint names the wheel's radius, not the chassis's pad
+    let model = preset_model("quarter-car", &[]);
+    let s = run(model, false, &mut |_| {}).unwrap().summary;
+    let w = s
+        .warnings
+        .iter()
+        .find(|w| w.contains("rigid wheel meets the road at a slope of"))
+        .unwrap_or_else(|| panic!("no warning in {:?}", s.warnings));
+    assert!(w.contains("quarter_car.wheel_radius"), "{w}");
+    assert!(!w.contains("track_pad_length"), "{w}");
+}

@@ -3,6 +3,7 @@
 use crate::sim::chassis::ONE_WAY_SHARE_LIMIT;
 use crate::sim::plant::model::Model;
 use crate::sim::road::track_pad::MAX_CONTACT_SLOPE;
+use crate::sim::scenario::registry::key;
 use crate::sim::scenario::Coupling;
 
 /// How far a run's assumptions hold (copied into its summary).
@@ -23,12 +24,27 @@ pub fn validity(model: &Model) -> Validity {
         let (what, change) = if track.length > 0.0 {
             (
                 "track pad",
-                "lengthen chassis.track_pad_length or lower the road's steps",
+                format!(
+                    "lengthen {} or lower the road's steps",
+                    key::CHASSIS_TRACK_PAD_LENGTH
+                ),
             )
-        } else {
+        } else if model.plant.has_arm() {
             (
                 "rigid wheel",
-                "set a track pad (chassis.track_pad_length) or lower the road's steps",
+                format!(
+                    "set a track pad ({}) or lower the road's steps",
+                    key::CHASSIS_TRACK_PAD_LENGTH
+                ),
+            )
+        } else {
+            // the two-mass oscillator's wheel has no pad: only a larger wheel rolls over more gently
+            (
+                "rigid wheel",
+                format!(
+                    "enlarge {} or lower the road's steps",
+                    key::QUARTER_CAR_WHEEL_RADIUS
+                ),
             )
         };
         s.warnings.push(format!(
