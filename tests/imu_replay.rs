@@ -1,7 +1,7 @@
 //! Prescribed motion from an IMU log (issue 7, item 7): a recording with only `t, z_A, theta`
 //! replays a chassis run; the hinge's horizontal motion is reconstructed from the pitch
-//! (`x_A = v t + a_x cos(theta) - a_z sin(theta)`), so the replay's rms and peak |dC| match the
-//! chassis run's within 0.5 %.
+//! (`x_A = v t + a_x (cos(theta) - 1) - a_z sin(theta)`, MODEL.md section 3), so the replay's
+//! rms and peak |dC| match the chassis run's within 0.5 %.
 
 mod common;
 use mrarm::sim::run::run;
@@ -28,9 +28,26 @@ fn replay_error(coupling: &str, rate: &str) -> (f64, f64) {
     let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();
     let model = Model::build(&s, &|_| Ok(csv.clone())).unwrap();
     let replay = run(model, true, &mut |_| {}).unwrap();
-    // the reconstructed x_A is the chassis run's
+    // the reconstructed x_A is the chassis run's, measured from where the level hinge starts
+    // (the chassis run's world x = 0 is at the CG, a_x behind it)
+    let a_x = s.chassis.hinge[0];
     for (a, b) in chassis.samples.iter().zip(&replay.samples) {
-        assert!((a.x_a - b.x_a).abs() < 1e-6, "x_A {} vs {}", a.x_a, b.x_a);
+        assert!(
+            (a.x_a - a_x - b.x_a).abs() < 1e-6,
+            "x_A {} vs {}",
+            a.x_a,
+            b.x_a
+        );
+    }
+    assert!(
+        replay.samples[0].x_a.abs() < 1e-12,
+        "the level hinge starts at x = 0"
+    );
+    // the card's formula, from the replay's own pitch
+    let ([ax, az], v) = (s.chassis.hinge, s.chassis.speed);
+    for b in &replay.samples {
+        let card = v * b.t + ax * (b.theta.cos() - 1.0) - az * b.theta.sin();
+        assert!((b.x_a - card).abs() < 1e-12, "x_A {} vs {card}", b.x_a);
     }
     let (c, r) = (&chassis.summary, &replay.summary);
     assert!(c.peak_d_c > 0.005, "the step must shake the arm");

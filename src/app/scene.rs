@@ -115,11 +115,30 @@ pub fn damper_color(f: f64, scale: f64) -> [f32; 4] {
     [0.25 + 0.7 * s, 0.35 + 0.1 * (1.0 - s), 0.75 - 0.6 * s, 1.0]
 }
 
+/// The sample as the scene places it along the road. A recording without an `x_A` column has
+/// its hinge's horizontal motion counted from where the level hinge starts (MODEL.md section 3),
+/// a chassis run its world x from where the CG starts: the scene draws the recording `a_x`
+/// further on, where a chassis run's hinge starts, so that the road's steps meet the tracks when
+/// the recorded pitch says they did (the measured-motion preset's recording is of the default
+/// robot's chassis). The CSV and the readouts keep the card's `x_A`.
+fn on_road(model: &Model, s: &Sample) -> Sample {
+    let reconstructed = model.motion.as_ref().is_some_and(|m| m.x_a.is_none());
+    let mut out = *s;
+    if reconstructed {
+        let dx = model.chassis.hinge[0];
+        out.x_a += dx;
+        out.b[0] += dx;
+        out.c[0] += dx;
+    }
+    out
+}
+
 /// Where the camera should look at this sample [m]: above the hull, or the quarter car's body.
 pub fn focus(model: &Model, s: &Sample) -> [f64; 2] {
     if !model.plant.has_arm() {
         return [s.x_a, 0.35];
     }
+    let s = &on_road(model, s);
     let ch = &model.chassis;
     [
         s.x_a - (ch.hinge[0] * s.theta.cos() - ch.hinge[1] * s.theta.sin()),
@@ -134,6 +153,7 @@ pub fn bounds(model: &Model, s: &Sample) -> [f64; 4] {
     if !model.plant.has_arm() {
         return [s.x_a - 0.45, -0.05, s.x_a + 0.45, r + 0.55];
     }
+    let s = &on_road(model, s);
     let ch = &model.chassis;
     let lo = ch.stations.iter().cloned().fold(f64::MAX, f64::min) - r - 0.30;
     let hi = ch.stations.iter().cloned().fold(f64::MIN, f64::max) + r + 0.30;
@@ -159,6 +179,7 @@ pub fn hinges(model: &Model, s: &Sample, magnification: f64) -> Option<[[f64; 2]
     if !model.plant.has_arm() {
         return None;
     }
+    let s = &on_road(model, s);
     let a = [s.x_a, model.hinge_height() + s.z_a];
     let k = magnification;
     let p = model.arm.pose(a, s.theta, [s.q[0] * k, s.q[1] * k]);
@@ -205,6 +226,7 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         quarter_car(model, s, &mut sc);
         return sc;
     }
+    let s = &on_road(model, s);
     let ch = &model.chassis;
     let r = ch.wheel_radius;
     let theta = s.theta;

@@ -3,9 +3,10 @@
 //!
 //! A recording often holds only `t, z_A, theta` (an IMU on the hull and a height). The hinge's
 //! horizontal motion then follows from the hull's rigid-body kinematics at constant forward speed
-//! `v`: the CG moves as `x_O = v t`, and A sits at hull-frame offset `(a_x, a_z)`, so
-//! `x_A = v t + a_x cos(theta) - a_z sin(theta)` (world x = 0 at the CG at t = 0, as in a chassis
-//! run), `x_A' = v - theta' (a_x sin(theta) + a_z cos(theta))`,
+//! `v`: the CG moves as `x_O = v t - a_x`, and A sits at hull-frame offset `(a_x, a_z)`, so
+//! `x_A = v t + a_x (cos(theta) - 1) - a_z sin(theta)` (MODEL.md section 3: world x = 0 where
+//! the level hinge starts; a chassis run has it at the CG, so its `x_A` is `a_x` more),
+//! `x_A' = v - theta' (a_x sin(theta) + a_z cos(theta))`,
 //! `x_A'' = -theta'' (a_x sin(theta) + a_z cos(theta)) - theta'^2 (a_x cos(theta) - a_z sin(theta))`.
 
 use crate::sim::error::{SimError, SimResult};
@@ -120,7 +121,7 @@ pub fn hinge_x(
     let along = ax * s + az * c;
     let across = ax * c - az * s;
     (
-        speed * t + across,
+        speed * t + ax * (c - 1.0) - az * s,
         speed - dtheta * along,
         -ddtheta * along - dtheta * dtheta * across,
     )
