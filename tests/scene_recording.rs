@@ -27,13 +27,25 @@ fn a_recording_is_drawn_where_its_chassis_run_was_on_the_road() {
         let [ha, ..] = scene::hinges(&recorded, sa, 1.0).unwrap();
         let [hb, ..] = scene::hinges(&chassis, sb, 1.0).unwrap();
         worst = worst.max((ha[0] - hb[0]).abs());
+        // the camera follows the drawn robot, shifted once
+        let (fa, fb) = (scene::focus(&recorded, sa), scene::focus(&chassis, sb));
+        worst = worst.max((fa[0] - fb[0]).abs());
+        let opt = scene::ViewOptions {
+            magnification: 1.0,
+            ghost: false,
+            force_scale: 150.0,
+            x_range: [fa[0] - 2.0, fa[0] + 2.0],
+        };
+        let built = scene::build(&recorded, sa, &opt);
+        assert_eq!(built.focus, fa, "the scene's focus is the camera's");
         // the scene's shift is exactly a_x; the CSV keeps the card's x_A
         drawn_off = drawn_off.max((ha[0] - sa.x_a - a_x).abs());
     }
     assert!(drawn_off < 1e-12, "drawn A is x_A + a_x: {drawn_off:e}");
     // the recording was taken of the default robot's chassis, whose pitch over the step has
-    // since moved a little (drawn A then moves by about a_z times that): within 2 cm, where a
-    // recording drawn at its own x_A would be a_x = 0.3 m behind
+    // since moved a little (drawn A and the focus then move by about a_z times that): within
+    // 2 cm, where a recording drawn at its own x_A would be a_x = 0.3 m behind (and one
+    // shifted twice 0.3 m ahead)
     assert!(
         worst < 0.02,
         "drawn A differs from the chassis run's by {worst:e} m"

@@ -122,14 +122,14 @@ pub fn damper_color(f: f64, scale: f64) -> [f32; 4] {
 /// the recorded pitch says they did (the measured-motion preset's recording is of the default
 /// robot's chassis). The CSV and the readouts keep the card's `x_A`.
 fn on_road(model: &Model, s: &Sample) -> Sample {
-    let reconstructed = model.motion.as_ref().is_some_and(|m| m.x_a.is_none());
+    let dx = model
+        .motion
+        .as_ref()
+        .map_or(0.0, |m| m.chassis_x_origin(model.chassis.hinge));
     let mut out = *s;
-    if reconstructed {
-        let dx = model.chassis.hinge[0];
-        out.x_a += dx;
-        out.b[0] += dx;
-        out.c[0] += dx;
-    }
+    out.x_a += dx;
+    out.b[0] += dx;
+    out.c[0] += dx;
     out
 }
 
@@ -138,7 +138,11 @@ pub fn focus(model: &Model, s: &Sample) -> [f64; 2] {
     if !model.plant.has_arm() {
         return [s.x_a, 0.35];
     }
-    let s = &on_road(model, s);
+    robot_focus(model, &on_road(model, s))
+}
+
+/// [`focus`] of a robot's sample placed on the road already ([`on_road`]).
+fn robot_focus(model: &Model, s: &Sample) -> [f64; 2] {
     let ch = &model.chassis;
     [
         s.x_a - (ch.hinge[0] * s.theta.cos() - ch.hinge[1] * s.theta.sin()),
@@ -234,7 +238,7 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
     let x_hull = s.x_a - (ch.hinge[0] * theta.cos() - ch.hinge[1] * theta.sin());
     let o = DVec2::new(x_hull, model.cg_height + s.z_hull);
     let to_world = |p: DVec2| o + rot.rotate(p);
-    sc.focus = focus(model, s);
+    sc.focus = robot_focus(model, s);
 
     // wheels: centres follow the wheel states (contact load gives the deflection of the track)
     let lo = ch.stations.iter().cloned().fold(f64::MAX, f64::min);

@@ -84,6 +84,18 @@ impl Motion {
         })
     }
 
+    /// Where this recording's world x = 0 lies in a chassis run's world frame [m], whose x = 0
+    /// is where the CG starts: `a_x` of the hull-frame hinge offset `hinge` [m] when `x_A` is
+    /// reconstructed (it counts from where the level hinge starts, module docs), 0 when the
+    /// file gives `x_A`.
+    pub fn chassis_x_origin(&self, hinge: [f64; 2]) -> f64 {
+        if self.x_a.is_some() {
+            0.0
+        } else {
+            hinge[0]
+        }
+    }
+
     /// Base kinematics at time `t` [s]; the hinge's hull-frame offset `hinge` [m] and `speed`
     /// [m/s] give `x_A` when the file has none.
     pub fn at(&self, t: f64, hinge: [f64; 2], speed: f64) -> BaseMotion {
