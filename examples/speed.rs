@@ -1,7 +1,8 @@
 //! The default preset's speed as the fastest of many repetitions: one right-hand side 2.6 s in
 //! (on the step) and whole 8 s runs, each run as it runs by default and, in turns, with the
-//! robot's rest integrated (`Model::hold_rest` off) and with RK4 alone (`Model::exponential`
-//! off). On a shared machine, where criterion's means move
+//! robot's rest integrated (`Model::hold_rest` off), with RK4 alone (`Model::exponential`
+//! off) and without the long steps where both sliders slip (`Model::long_steps` off). On a
+//! shared machine, where criterion's means move
 //! by a third between rounds, the fastest repetition is the steadiest figure to compare two
 //! builds by; run them in turns. `REPS` (default 150) sets the number of runs; overrides of the
 //! default preset may follow as arguments (`cargo run --release --example speed --
@@ -50,18 +51,22 @@ fn measure() -> Result<(), String> {
             t0.elapsed().as_secs_f64() / evaluations as f64
         })
         .collect();
-    // in turns as it runs, with the rest integrated and with RK4 alone (no exponential step),
-    // so that the machine's noise meets all three alike
-    let mut rms = [0.0; 3];
-    let mut per_run = [(); 3].map(|_| Vec::with_capacity(reps));
+    // in turns as it runs, with the rest integrated, with RK4 alone (no exponential step) and
+    // without long steps, so that the machine's noise meets all four alike
+    let variants = [
+        (true, true, true),
+        (false, true, true),
+        (true, false, true),
+        (true, true, false),
+    ];
+    let mut rms = [0.0; 4];
+    let mut per_run = [(); 4].map(|_| Vec::with_capacity(reps));
     for _ in 0..reps {
-        for (k, (hold, exponential)) in [(true, true), (false, true), (true, false)]
-            .into_iter()
-            .enumerate()
-        {
+        for (k, &(hold, exponential, long)) in variants.iter().enumerate() {
             let mut copy = m.clone();
             copy.hold_rest = hold;
             copy.exponential = exponential;
+            copy.long_steps = long;
             let t0 = Instant::now();
             rms[k] = run(copy, false, &mut |_| {})
                 .map_err(|e| e.to_string())?
@@ -77,11 +82,12 @@ fn measure() -> Result<(), String> {
         rhs_min * 1e9,
         rhs_median * 1e9
     );
-    let [held, integrated, rk4] = per_run;
+    let [held, integrated, rk4, short] = per_run;
     for (label, times, rms) in [
         ("", held, rms[0]),
         (", the rest integrated", integrated, rms[1]),
         (", RK4 alone (no exponential step)", rk4, rms[2]),
+        (", without long steps", short, rms[3]),
     ] {
         let (run_min, run_median) = fastest_and_median(times);
         println!(

@@ -38,6 +38,7 @@ const LAYERS: [(&str, &[&str]); 6] = [
             "rhs",
             "exponential",
             "integrator",
+            "long_step",
             "step_limit",
             "outputs",
             "validity",

@@ -182,7 +182,7 @@ fn accuracy() -> SimResult<String> {
     )?
     .dt;
     let (reference, rs, _) = runs(Some(REFERENCE_DT))?;
-    let (_, _, auto) = runs(None)?;
+    let (auto_samples, auto_summary, auto) = runs(None)?;
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -194,24 +194,12 @@ fn accuracy() -> SimResult<String> {
         "| 2.5e-5 (reference) | {:.6e} | {:.6e} | - | - | - |",
         rs.rms_d_c, rs.peak_d_c
     );
-    for dt in [1e-4, 2.5e-4, 5e-4, 1e-3, 2e-3] {
-        let (samples, s, _) = runs(Some(dt))?;
+    let mut row = |label: String, samples: &[Sample], s: &crate::sim::metrics::Summary| {
         let err = samples
             .iter()
             .zip(&reference)
             .map(|(a, b)| (a.d_c[0] - b.d_c[0]).hypot(a.d_c[1] - b.d_c[1]))
             .fold(0.0, f64::max);
-        let mut label = format!("{dt:e}");
-        let mut notes = vec![];
-        if (dt - auto).abs() < 1e-12 {
-            notes.push("automatic at 1 A");
-        }
-        if (dt - auto_2a).abs() < 1e-12 {
-            notes.push("automatic at 2 A");
-        }
-        if !notes.is_empty() {
-            label = format!("{label} ({})", notes.join(", "));
-        }
         let _ = writeln!(
             out,
             "| {label} | {:.6e} | {:.6e} | {:+.3} % | {:.1e} | {:.1e} |",
@@ -221,6 +209,24 @@ fn accuracy() -> SimResult<String> {
             err,
             err / rs.peak_d_c
         );
+    };
+    for dt in [1e-4, 2.5e-4, 5e-4, 1e-3, 2e-3] {
+        let (samples, s, _) = runs(Some(dt))?;
+        let mut label = format!("{dt:e}");
+        let mut notes = vec![];
+        if (dt - auto).abs() < 1e-12 {
+            notes.push("the automatic step at 1 A");
+        }
+        if (dt - auto_2a).abs() < 1e-12 {
+            notes.push("at 2 A");
+        }
+        if !notes.is_empty() {
+            label = format!("{label} ({})", notes.join(", "));
+        }
+        row(label, &samples, &s);
     }
+    // the automatic step also takes long steps where both sliders slip (sim::long_step)
+    let label = format!("automatic ({auto:e}, one step across two where both sliders slip)");
+    row(label, &auto_samples, &auto_summary);
     Ok(out)
 }

@@ -119,6 +119,11 @@ impl Scratch {
     pub fn at_rest(&self, n: usize) -> bool {
         self.k[0][..n].iter().all(|r| r.abs() <= REST_LEVEL)
     }
+
+    /// The rates of the first stage, at the step's start ([`first_stage`]).
+    pub fn rates(&self) -> &[f64; MAX_STATES] {
+        &self.k[0]
+    }
 }
 
 /// A right-hand side `f(t, y, dy)` that writes `y'` into `dy`.

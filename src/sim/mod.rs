@@ -30,6 +30,7 @@ pub mod identify;
 pub mod integrator;
 pub mod iso8608;
 pub mod linear;
+pub mod long_step;
 pub mod math;
 pub mod metrics;
 pub mod motion;

@@ -1,21 +1,24 @@
 //! The driver every front end shares: steps the model with controller samples and output
 //! samples falling exactly on step boundaries, holds a state at rest on level road
 //! ([`crate::sim::integrator::REST_LEVEL`]), takes the exponential step where the plant moves
-//! linearly ([`crate::sim::exponential`]) and RK4 elsewhere, and checks that the state stays
-//! finite. A constant law whose currents are commanded already is not sampled at all
+//! linearly ([`crate::sim::exponential`]), one RK4 step across two where both dampers' sliders
+//! slip ([`crate::sim::long_step`]) and RK4 elsewhere, and checks that the state stays finite. A constant law whose currents are commanded already is not sampled at all
 //! ([`crate::sim::control::Controller::holds`]): its samples would only cut the steps.
 
 use crate::sim::budget;
 use crate::sim::control::{Memory, Sensors};
+use crate::sim::damper::DAMPER_SLOTS;
 use crate::sim::damper::SETTLED_MARGIN;
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::exponential::Linearisation;
 use crate::sim::integrator::{exponential_finish, first_stage, rk4_finish, Scratch};
+use crate::sim::long_step;
 use crate::sim::metrics::{Metrics, Summary};
 use crate::sim::outputs::Sample;
 use crate::sim::plant::model::{Model, MAX_OMEGA_DT};
+use crate::sim::rhs::{rhs, Probe};
 use crate::sim::scenario::registry::key;
-use crate::sim::state::State;
+use crate::sim::state::{State, MAX_STATES};
 
 /// Joint deviation beyond which the small-oscillation arm model is declared diverged [rad].
 pub const MAX_JOINT_DEVIATION: f64 = 1.0;
@@ -84,6 +87,12 @@ pub struct Simulation {
     linear_since: u64,
     /// Steps in a row through which the plant moved linearly.
     linear_run: u64,
+    /// What the model's long steps ask of it, where it takes them ([`crate::sim::long_step`]).
+    long: Option<long_step::Limits>,
+    /// Long steps taken so far ([`crate::sim::long_step`]).
+    long_steps: u64,
+    /// The evaluation at the output instant inside a long step.
+    inside: Probe,
 }
 
 impl Simulation {
@@ -92,6 +101,7 @@ impl Simulation {
         let mut state = model.initial_state();
         state.samples = 1; // the command of t = 0 is part of the initial state
         let memory = model.controller.memory();
+        let long = long_step::Limits::of(&model).filter(|_| model.long_steps);
         Simulation {
             model,
             state,
@@ -107,6 +117,9 @@ impl Simulation {
             exponential_steps: 0,
             linear_since: 0,
             linear_run: 0,
+            long,
+            long_steps: 0,
+            inside: Probe::default(),
         }
     }
 
@@ -184,6 +197,69 @@ impl Simulation {
         self.exponential_steps
     }
 
+    /// Long steps taken so far ([`crate::sim::long_step`]).
+    pub fn long_steps(&self) -> u64 {
+        self.long_steps
+    }
+
+    /// Takes one RK4 step to `end` [s] when both dampers' sliders slip through it
+    /// ([`crate::sim::long_step`]), sampling the output instant `inside` [s] on the way from the
+    /// step's interpolant; returns false, with the state and its first stage as they were, where
+    /// a slider would stop slipping.
+    fn long_step(
+        &mut self,
+        end: f64,
+        inside: Option<f64>,
+        on_sample: &mut dyn FnMut(&Sample),
+    ) -> SimResult<bool> {
+        let (model, t, h) = (&self.model, self.state.t, end - self.state.t);
+        let Some(limits) = &self.long else {
+            return Ok(false);
+        };
+        let slipping = long_step::slipping(model, &self.state.y, &self.scratch.probe, h);
+        let Some(signs) = slipping.filter(|_| limits.wheels_calm(model, self.scratch.rates()))
+        else {
+            return Ok(false);
+        };
+        let (start, k0) = (self.state, *self.scratch.rates());
+        rk4_finish(model, &mut self.state, h, &mut self.scratch);
+        self.state.t = end;
+        first_stage(model, &self.state, &mut self.scratch);
+        let probe = &self.scratch.probe;
+        let mut slips = long_step::slipping(model, &self.state.y, probe, 0.0) == Some(signs)
+            && limits.wheels_calm(model, self.scratch.rates());
+        let mut between = None;
+        if let (true, Some(ti)) = (slips, inside) {
+            let ends = ((&start.y, &k0), (&self.state.y, self.scratch.rates()));
+            let n = model.layout.len;
+            let mut mid = State {
+                t: ti,
+                y: long_step::interpolate(n, h, (ti - t) / h, ends.0, ends.1),
+                ..start
+            };
+            for (k, &o) in model.layout.damper.iter().enumerate() {
+                model.dampers[k].project(&probe.damper[k], &mut mid.y[o..o + DAMPER_SLOTS]);
+            }
+            self.inside = *probe;
+            let mut rates = [0.0; MAX_STATES];
+            rhs(model, ti, &mid.y, mid.command, &mut rates, &mut self.inside);
+            slips = long_step::slipping(model, &mid.y, &self.inside, 0.0) == Some(signs);
+            between = Some(mid);
+        }
+        if !slips {
+            self.state = start;
+            first_stage(&self.model, &self.state, &mut self.scratch);
+            return Ok(false);
+        }
+        check_state(model, &self.state)?;
+        if let Some(mid) = between {
+            on_sample(&Sample::from_probe(model, &mid, &self.inside));
+            self.outputs_done += 1;
+        }
+        self.long_steps += 1;
+        Ok(true)
+    }
+
     /// Makes the next output sample the first at or after `t` [s] (after the state was set by hand).
     pub fn skip_outputs_before(&mut self, t: f64) {
         self.outputs_done = (t / self.model.output_period - 1e-9).ceil().max(0.0) as u64;
@@ -214,6 +290,8 @@ impl Simulation {
         let eps = 1e-9 * t_out.min(t_ctrl).min(self.model.dt);
         // the state may have been set by hand since the last call: the first step evaluates it
         let mut held = false;
+        // whether a long step has evaluated the state's first stage already
+        let mut fresh = false;
         loop {
             let model = &self.model;
             let t = self.state.t;
@@ -222,11 +300,12 @@ impl Simulation {
                 model
                     .plant
                     .probe_moved_to(model, t, &mut self.scratch.probe);
-            } else {
+            } else if !fresh {
                 // one evaluation at the step's start serves the outputs, the sensors and RK4's
                 // first stage
                 first_stage(model, &self.state, &mut self.scratch);
             }
+            fresh = false;
             let mut next_out = self.outputs_done as f64 * t_out;
             while next_out <= t + eps {
                 on_sample(&Sample::from_probe(model, &self.state, &self.scratch.probe));
@@ -289,6 +368,20 @@ impl Simulation {
                 && self.linear.as_ref().is_some_and(|lin| {
                     exponential_finish(&self.model, &mut self.state, target - t, lin, &self.scratch)
                 });
+            // both sliders slipping through a full step and the one after: one step may take both
+            if !exponential
+                && self.long.is_some()
+                && next_ctrl == f64::INFINITY
+                && target >= t + dt * (1.0 - 1e-6)
+            {
+                let span = long_step::span(t, dt, self.outputs_done, t_out, t_end);
+                if let Some((end, inside)) = span {
+                    if self.long_step(end, inside, on_sample)? {
+                        fresh = true;
+                        continue;
+                    }
+                }
+            }
             if exponential {
                 self.exponential_steps += 1;
             } else {
@@ -428,4 +521,72 @@ pub fn run_streaming(
         progress(c as f64 / chunks as f64);
     }
     Ok(metrics.summary())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+    use crate::sim::math::Libm;
+    use crate::sim::Scenario;
+
+    /// A long step tried from each output instant of a run that takes none: where one is
+    /// taken, it lands near the two steps it replaces and samples the instant between them near
+    /// the first step's end; where a slider would stop slipping, the simulation is left exactly
+    /// as it was.
+    #[test]
+    fn a_long_step_lands_near_two_steps_or_leaves_the_simulation_as_it_was() {
+        // a slider without current slips and stops often: long steps tried there are undone
+        let overrides = ["control.current1=0".to_string(), "sim.duration=4.6".into()];
+        let text = presets::find("default").unwrap().text;
+        let s = Scenario::from_toml_with_overrides(text, "default", &overrides).unwrap();
+        let mut sim = Simulation::new(Model::build(&s, &presets::read_data).unwrap());
+        let limits = sim.long.take().expect("the default robot takes long steps");
+        let t_out = sim.model.output_period;
+        let (mut taken, mut undone) = (0, 0);
+        // the largest differences in |dC| [m], the joints [rad], F_z [N], R1 and R2 [N]
+        let mut worst = [0.0f64; 4];
+        for k in 1160..2300 {
+            sim.advance(k as f64 * t_out, &mut |_| {}).unwrap();
+            let (model, probe) = (&sim.model, &sim.scratch.probe);
+            if long_step::slipping(model, &sim.state.y, probe, 2.0 * t_out).is_none() {
+                continue;
+            }
+            let mut tried = sim.clone();
+            tried.long = Some(limits.clone());
+            let mut between = Vec::new();
+            let end = (k + 2) as f64 * t_out;
+            let inside = Some((k + 1) as f64 * t_out);
+            if tried
+                .long_step(end, inside, &mut |s| between.push(*s))
+                .unwrap()
+            {
+                taken += 1;
+                let mut two = sim.clone();
+                let mut plain = Vec::new();
+                two.advance(end, &mut |s| plain.push(*s)).unwrap();
+                assert_eq!(tried.state.t.to_bits(), two.state.t.to_bits());
+                assert_eq!(between[0].t.to_bits(), plain[0].t.to_bits());
+                for (x, y) in [(between[0], plain[0]), (tried.sample(), two.sample())] {
+                    let off =
+                        |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).abs().max((a[1] - b[1]).abs());
+                    worst[0] = worst[0].max((x.d_c[0] - y.d_c[0]).lhypot(x.d_c[1] - y.d_c[1]));
+                    worst[1] = worst[1].max(off(x.q, y.q));
+                    worst[2] = worst[2].max((x.f_z - y.f_z).abs());
+                    worst[3] = worst[3].max(off(x.r, y.r));
+                }
+            } else {
+                undone += 1;
+                assert!(between.is_empty());
+                assert_eq!(tried.state, sim.state);
+                assert_eq!(tried.scratch.rates(), sim.scratch.rates());
+                assert_eq!(tried.scratch.probe, sim.scratch.probe);
+            }
+        }
+        assert!(taken > 50 && undone > 0, "{taken} taken, {undone} undone");
+        // measured: 0.16 um, 0.17 urad, 0.51 N (of F_z's 2100 N range), 0.09 mN over 690 long
+        // steps (without the wheels' check: 0.55 um, 9.7 N, at a station's landing)
+        let bounds = [5e-7, 5e-7, 1.0, 5e-4];
+        assert!(worst.iter().zip(bounds).all(|(w, b)| *w < b), "{worst:?}");
+    }
 }

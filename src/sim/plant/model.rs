@@ -75,6 +75,10 @@ pub struct Model {
     /// step ([`crate::sim::exponential`]) instead of RK4; on unless switched off by hand, for
     /// comparing.
     pub exponential: bool,
+    /// Whether a step through which both dampers' sliders slip may span two steps where the
+    /// model allows it (`sim::long_step`, which decides where); on unless switched off by hand,
+    /// for comparing.
+    pub long_steps: bool,
     /// Output sample period [s].
     pub output_period: f64,
     /// The controller.
@@ -125,6 +129,7 @@ impl Model {
             adaptive: s.sim.dt.is_none(),
             hold_rest: true,
             exponential: true,
+            long_steps: true,
             output_period: 1.0 / s.sim.output_rate,
             controller: Controller::from_config(&s.control),
             cg_height: c.cg_height,
