@@ -2,13 +2,13 @@
 //! samples falling exactly on step boundaries, holds a state at rest on level road
 //! ([`crate::sim::integrator::REST_LEVEL`]), takes the exponential step where the plant moves
 //! linearly ([`crate::sim::exponential`]), one RK4 step across two where both dampers' sliders
-//! slip ([`crate::sim::long_step`]) and RK4 elsewhere, and checks that the state stays finite. A constant law whose currents are commanded already is not sampled at all
+//! slip ([`crate::sim::long_step`]) and RK4 elsewhere, and checks that the state stays finite.
+//! A constant law whose currents are commanded already is not sampled at all
 //! ([`crate::sim::control::Controller::holds`]): its samples would only cut the steps.
 
 use crate::sim::budget;
 use crate::sim::control::{Memory, Sensors};
-use crate::sim::damper::DAMPER_SLOTS;
-use crate::sim::damper::SETTLED_MARGIN;
+use crate::sim::damper::{DAMPER_SLOTS, SETTLED_MARGIN};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::exponential::Linearisation;
 use crate::sim::integrator::{exponential_finish, first_stage, rk4_finish, Scratch};
@@ -202,10 +202,10 @@ impl Simulation {
         self.long_steps
     }
 
-    /// Takes one RK4 step to `end` [s] when both dampers' sliders slip through it
-    /// ([`crate::sim::long_step`]), sampling the output instant `inside` [s] on the way from the
-    /// step's interpolant; returns false, with the state and its first stage as they were, where
-    /// a slider would stop slipping.
+    /// Takes one RK4 step to `end` [s] when both dampers' sliders slip through it and the
+    /// wheels stay calm ([`crate::sim::long_step`]), sampling the output instant `inside` [s] on
+    /// the way from the step's interpolant; returns false, with the state and its first stage as
+    /// they were, where a slider would stop slipping or a wheel ring.
     fn long_step(
         &mut self,
         end: f64,
