@@ -225,7 +225,7 @@ pub(super) static ENTRIES: &[RootEntry] = &[
         "\"two-way\": the arm's reaction at A acts on the hull (the default for a simulated chassis); \"one-way\": the arm is rigid for the hull and the hull drives the arm (the paper's method, and the default with chassis.motion). A one-way run with a simulated chassis reports the arm's share of the pitch inertia and warns above 1 % (docs/model.md)."),
     RootEntry {
         info: info(key::SIM_DT, "s", Kind::Number, DefaultValue::Absent, (C(1e-6), C(2e-3)), None,
-            "Largest RK4 step. Leave it out for the automatic step: 2e-3 s, reduced where the wheels or a damper need less for stability; with a Bouc-Wen damper each step also follows its relative velocity. An explicit sim.dt is taken as given."),
+            "Largest RK4 step. Leave it out for the automatic step: 2e-3 s, reduced where the wheels or a damper need less for stability; with a Bouc-Wen damper each step also follows its relative velocity; where both elastic-plastic dampers' sliders slip and the wheels are calm, one step spans two. An explicit sim.dt is taken as given."),
         get: Some(|s: &Scenario| s.sim.dt),
         set: Some(|s: &mut Scenario, v: f64| {
             s.sim.dt = Some(v);
