@@ -44,8 +44,8 @@ pub const LONG_STEP_ERROR: f64 = 0.01;
 /// Largest error [-] of a station's contact force from the wheel hop's mode over one long step,
 /// of the station's static load: RK4's amplification error ([`LONG_STEP_ERROR`]) times the net
 /// force on the wheel (mass times acceleration). On the default robot (4 kg wheels, 0.0098 over
-/// 4 ms, 380-460 N static loads) a wheel accelerating at up to about 10 m/s^2 passes; the
-/// transient after a station lands reaches 100 m/s^2 and more.
+/// 4 ms, static loads of 300 to 540 N) a wheel accelerating at up to 8 to 14 m/s^2 passes, by
+/// its station's load; the transient after a station lands reaches 100 m/s^2 and more.
 pub const LONG_STEP_LOAD_ERROR: f64 = 1e-3;
 
 /// How much longer than the driver's step a long step is [-].
