@@ -3,7 +3,7 @@
 //! step, and where it may not be taken.
 
 mod common;
-use common::preset_model;
+use common::{preset_model, reference};
 use mrarm::sim::exponential::Linearisation;
 use mrarm::sim::integrator::{rk4_step, Scratch};
 use mrarm::sim::outputs::Sample;
@@ -51,15 +51,6 @@ fn closer_than_rk4(
             "{name} from {from} s: exponential {by_exp:e}, RK4 {by_rk4:e} (allowed {factor}x)"
         );
     }
-}
-
-/// The default preset with RK4 at 25 us, RK4 alone.
-fn reference(model: &Model) -> Model {
-    let mut fine = model.clone();
-    fine.dt = 2.5e-5;
-    fine.adaptive = false;
-    fine.exponential = false;
-    fine
 }
 
 /// After the step the default robot's dampers hold and the arm swings on their pre-yield

@@ -3,7 +3,7 @@
 //! keeps, and where it is not taken.
 
 mod common;
-use common::preset_model;
+use common::{preset_model, reference};
 use mrarm::sim::long_step;
 use mrarm::sim::outputs::Sample;
 use mrarm::sim::{Model, Simulation};
@@ -43,20 +43,18 @@ fn the_default_preset_takes_long_steps_within_the_step_s_accuracy() {
     let (long, taken) = samples(&model, true);
     let (plain, none) = samples(&model, false);
     assert_eq!(none, 0);
-    // 430 on 2026-12-24: about 60 % of the robot's 2.9 s crossing of the step
+    // 433 on 2026-12-24: about 60 % of the robot's 2.9 s crossing of the step
     assert!(taken >= 380, "{taken} long steps");
     // the outputs keep their instants to the bit
     assert!(long
         .iter()
         .zip(&plain)
         .all(|(a, b)| a.t.to_bits() == b.t.to_bits()));
-    let mut fine = model.clone();
-    (fine.dt, fine.adaptive, fine.exponential) = (2.5e-5, false, false);
-    let (reference, _) = samples(&fine, false);
-    // the bound on the peak |dC|: measured -0.031 % (-0.024 % without long steps)
+    let (reference, _) = samples(&reference(&model), false);
+    // the bound on the peak |dC|: measured -0.029 % (-0.024 % without long steps)
     let ratio = peak(&long, d_c) / peak(&reference, d_c);
     assert!((ratio - 1.0).abs() < 1e-3, "peak |dC| {ratio}");
-    // sample by sample: |dC| within 69 micrometres of the reference (68 without long steps)
+    // sample by sample: |dC| within 70 micrometres of the reference (68 without long steps)
     let (by_long, by_plain) = (
         worst(&long, &reference, d_c),
         worst(&plain, &reference, d_c),
@@ -119,9 +117,7 @@ fn sliders_without_current_keep_the_contact_loads_as_short_steps_do() {
     let (long, taken) = samples(&model, true);
     let (plain, _) = samples(&model, false);
     assert!(taken >= 800, "{taken} long steps");
-    let mut fine = model.clone();
-    (fine.dt, fine.adaptive, fine.exponential) = (2.5e-5, false, false);
-    let (reference, _) = samples(&fine, false);
+    let (reference, _) = samples(&reference(&model), false);
     within_contacts_of(&long, &plain, &reference, 1.2);
     let ratio = peak(&long, d_c) / peak(&reference, d_c);
     assert!((ratio - 1.0).abs() < 1e-3, "peak |dC| {ratio}");

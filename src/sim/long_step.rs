@@ -28,6 +28,7 @@
 //! step's cubic Hermite interpolant (the states and rates at both ends, [`interpolate`]): an error
 //! of the fourth order in the step, as RK4's own.
 
+use crate::sim::damper::bingham::Bingham;
 use crate::sim::damper::SLOT_ELASTIC;
 use crate::sim::math::Libm;
 use crate::sim::plant::model::Model;
@@ -64,16 +65,18 @@ impl Limits {
     pub fn of(model: &Model) -> Option<Limits> {
         let h = LONG_STEP_FACTOR * model.dt;
         let plant = matches!(model.plant, Plant::Robot) && model.motion.is_none();
-        let dampers = model.dampers.iter().all(|d| d.elastic_plastic().is_some());
         let outputs = model.output_period >= model.dt * (1.0 - 1e-9);
-        if !(model.adaptive && plant && dampers && outputs) {
+        let [Some(b1), Some(b2)] = [0, 1].map(|k| model.dampers[k].elastic_plastic()) else {
+            return None;
+        };
+        if !(model.adaptive && plant && outputs) {
             return None;
         }
         // the wheel hop: z'' + 2 zeta omega z' + omega^2 z = 0, its eigenvalue times the step
         let (omega, decay) = model.plant.fastest_rates(model);
         let re = -0.5 * decay;
         let wheel = rk4_error((re * h, (omega * omega - re * re).max(0.0).sqrt() * h));
-        let flows = (0..2).map(|k| rk4_error((-slip_rate(model, k) * h, 0.0)));
+        let flows = [(0, b1), (1, b2)].map(|(k, b)| rk4_error((-slip_rate(model, k, b) * h, 0.0)));
         if !std::iter::once(wheel)
             .chain(flows)
             .all(|e| e <= LONG_STEP_ERROR)
@@ -104,17 +107,13 @@ pub fn eligible(model: &Model) -> bool {
     Limits::of(model).is_some()
 }
 
-/// The stiffest decay rate [1/s] of damper `k`'s joint while its slider slips: the viscous
-/// coefficient and the flow's growth at zero speed, `dF/dv = c_v + 12 A_p eta A_p Lg / (0.8 w
-/// h^2)` (at any yield stress), on the joint's inertia through the lever; the fluid at its
-/// viscosity when cold, the stiffest.
-fn slip_rate(model: &Model, k: usize) -> f64 {
-    let Some(b) = model.dampers[k].elastic_plastic() else {
-        return f64::INFINITY;
-    };
+/// The stiffest decay rate [1/s] of damper `k`'s joint while its slider slips, for its
+/// elastic-plastic Bingham model `b`: the viscous coefficient and the flow's growth at zero
+/// speed, `dF/dv = c_v + 12 A_p eta A_p Lg / (0.8 w h^2)` (at any yield stress), on the joint's
+/// inertia through the lever; the fluid at its viscosity when cold, the stiffest.
+fn slip_rate(model: &Model, k: usize, b: &Bingham) -> f64 {
     let g = &model.damper_geometry[k];
-    let d = &model.dampers[k];
-    let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+    let eta = b.fluid.viscosity_40 * model.dampers[k].thermal.cold_factor();
     let flow = 12.0 * g.area * eta * g.yield_quotient / g.plastic_width;
     let (lever2, inertia) = model.plant.damper_inertia(model, k);
     (eta * g.viscous_quotient + flow) * lever2 / inertia

@@ -12,6 +12,17 @@ pub fn preset_model(name: &str, overrides: &[&str]) -> Model {
     Model::build(&s, &presets::read_data).expect("model builds")
 }
 
+/// `model` as the accuracy reference integrates it (docs/accuracy.md, "Convergence on the default
+/// preset"): RK4 alone at a fixed 25 us step, without the exponential step (and so without the
+/// long steps, which need the automatic step).
+pub fn reference(model: &Model) -> Model {
+    let mut fine = model.clone();
+    fine.dt = 2.5e-5;
+    fine.adaptive = false;
+    fine.exponential = false;
+    fine
+}
+
 /// A scenario from TOML text, as a model.
 pub fn model_from(text: &str) -> Model {
     let s = Scenario::from_toml_str(text, "test").expect("valid scenario");

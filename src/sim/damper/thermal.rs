@@ -55,6 +55,12 @@ impl Thermal {
         self.viscosity_factor_memo(t, &mut ViscosityMemo::default())
     }
 
+    /// [`Thermal::viscosity_factor`] at the ambient temperature, where a damper starts: the
+    /// fluid at its most viscous through a run, since the heat only warms it.
+    pub fn cold_factor(&self) -> f64 {
+        self.viscosity_factor(self.ambient)
+    }
+
     /// [`Thermal::viscosity_factor`], reusing the anchor's exponential that `memo` holds when it
     /// is the one `t` needs.
     pub fn viscosity_factor_memo(&self, t: f64, memo: &mut ViscosityMemo) -> f64 {

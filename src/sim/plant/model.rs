@@ -209,14 +209,14 @@ impl Model {
             DamperKind::Viscous(c) => (c.damping * hot * lever2 / inertia_k, 0.0),
             DamperKind::Bingham(b) if b.is_elastic_plastic() => {
                 // the pre-yield spring on the joint, and the viscous term when it yields
-                let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+                let eta = b.fluid.viscosity_40 * d.thermal.cold_factor();
                 (
                     b.viscous_coefficient(eta) * hot * lever2 / inertia_k,
                     (b.preyield_stiffness * lever2 / inertia_k).sqrt(),
                 )
             }
             DamperKind::Bingham(b) => {
-                let eta = b.fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+                let eta = b.fluid.viscosity_40 * d.thermal.cold_factor();
                 let tau = b.fluid.yield_stress(b.field(i_max));
                 let plastic = b.yield_force(0.0, eta, tau) + b.seal_friction;
                 (
@@ -225,8 +225,7 @@ impl Model {
                 )
             }
             DamperKind::RotaryShear(r) => {
-                let eta =
-                    r.shear_fluid.viscosity_40 * d.thermal.viscosity_factor(d.thermal.ambient);
+                let eta = r.shear_fluid.viscosity_40 * d.thermal.cold_factor();
                 let plastic = r.yield_torque(i_max) + r.friction_torque;
                 (
                     (plastic / r.smooth_rate + r.viscous_coefficient(eta)) * lever2 / inertia_k,
@@ -234,9 +233,7 @@ impl Model {
                 )
             }
             DamperKind::Maxwell(mx) => {
-                let eta = mx.inner.fluid.viscosity_40
-                    * d.thermal.viscosity_factor(d.thermal.ambient)
-                    / hot;
+                let eta = mx.inner.fluid.viscosity_40 * d.thermal.cold_factor() / hot;
                 let rate = mx.series_stiffness / mx.inner.viscous_coefficient(eta);
                 (
                     rate,
