@@ -6,6 +6,7 @@
 use super::files::load_model;
 use super::laws::laws_markdown;
 use crate::sim::error::{SimError, SimResult};
+use crate::sim::integrator::REFERENCE_DT;
 use crate::sim::outputs::Sample;
 use crate::sim::run::run;
 use clap::Args;
@@ -161,9 +162,6 @@ fn stiffness() -> SimResult<String> {
     }
     Ok(out)
 }
-
-/// The reference step of [`accuracy`] [s], integrated by RK4 alone.
-const REFERENCE_DT: f64 = 2.5e-5;
 
 /// Convergence in the step on the default preset, sample by sample against a 2.5e-5 s reference.
 fn accuracy() -> SimResult<String> {

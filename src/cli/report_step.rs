@@ -6,12 +6,10 @@
 
 use super::files::load_model;
 use crate::sim::error::SimResult;
+use crate::sim::integrator::REFERENCE_DT;
 use crate::sim::metrics::Summary;
 use crate::sim::run::run;
 use std::fmt::Write;
-
-/// The reference step [s].
-const REFERENCE_DT: f64 = 2.5e-5;
 
 /// The compared steps [s].
 pub const STEPS: [f64; 3] = [1e-3, 2e-3, 4e-3];

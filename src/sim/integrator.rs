@@ -113,6 +113,11 @@ pub fn exponential_finish(
 /// the 2 ms step, it grows the noise by a quarter per step until the state leaves the rest.)
 pub const REST_LEVEL: f64 = 1e-12;
 
+/// The step [s] of the accuracy reference that the automatic step, the exponential step and the
+/// long steps are measured against: RK4 alone at this fixed step (docs/accuracy.md, "Convergence
+/// on the default preset"; `mrarm report accuracy`, `mrarm report step` and the accuracy tests).
+pub const REFERENCE_DT: f64 = 2.5e-5;
+
 impl Scratch {
     /// Whether the first stage, the rates at the step's start, shows the first `n` components
     /// of the state at rest ([`REST_LEVEL`]).

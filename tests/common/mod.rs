@@ -13,11 +13,11 @@ pub fn preset_model(name: &str, overrides: &[&str]) -> Model {
 }
 
 /// `model` as the accuracy reference integrates it (docs/accuracy.md, "Convergence on the default
-/// preset"): RK4 alone at a fixed 25 us step, without the exponential step (and so without the
-/// long steps, which need the automatic step).
+/// preset"): RK4 alone at the fixed step `REFERENCE_DT` (25 us), without the exponential step
+/// (and so without the long steps, which need the automatic step).
 pub fn reference(model: &Model) -> Model {
     let mut fine = model.clone();
-    fine.dt = 2.5e-5;
+    fine.dt = mrarm::sim::integrator::REFERENCE_DT;
     fine.adaptive = false;
     fine.exponential = false;
     fine
