@@ -145,6 +145,20 @@ fn mul_rows<const P: usize>(l: &Square, r: &Square, out: &mut Square) {
 
 /// `(e^A, phi1(A))` of `a`; `None` when `a` or the result has a non-finite entry.
 pub fn exp_phi1(a: &Square) -> Option<(Square, Square)> {
+    let (e, p) = scaled_and_squared(a, true)?;
+    Some((e?, p))
+}
+
+/// `phi1(A)` of `a`, as [`exp_phi1`] gives it, without the last squaring of `e^A`, which only
+/// `e^A` needs (one of the 11 products on the default robot); `None` when `a` or the result has
+/// a non-finite entry.
+pub fn phi1(a: &Square) -> Option<Square> {
+    scaled_and_squared(a, false).map(|(_, p)| p)
+}
+
+/// `phi1(A)`, and `e^A` with `exponential` (else `None`), by balancing, scaling, the Taylor
+/// series and squaring: `phi1(2X) = (e^X + I) phi1(X) / 2`, `e^(2X) = (e^X)^2`.
+fn scaled_and_squared(a: &Square, exponential: bool) -> Option<(Option<Square>, Square)> {
     let n = a.n;
     if a.a.iter().any(|v| !v.is_finite()) {
         return None;
@@ -165,9 +179,11 @@ pub fn exp_phi1(a: &Square) -> Option<(Square, Square)> {
     b.a.iter_mut().for_each(|v| *v *= scale);
     let mut p = taylor_phi1(&b);
     let mut e = b.mul(&p).plus_identity(1.0);
-    for _ in 0..s {
+    for k in 0..s {
         p = e.plus_identity(1.0).mul(&p).combine(0.5, &p, 0.0);
-        e = e.mul(&e);
+        if exponential || k + 1 < s {
+            e = e.mul(&e);
+        }
     }
     // undo the balancing: f(A) = D f(B) D^-1
     let undo = |x: &mut Square| {
@@ -177,10 +193,14 @@ pub fn exp_phi1(a: &Square) -> Option<(Square, Square)> {
             }
         }
     };
-    undo(&mut e);
     undo(&mut p);
     // entries near the largest float can overflow in the sums and the squarings
-    (e.a.iter().chain(&p.a).all(|v| v.is_finite())).then_some((e, p))
+    let finite = |x: &Square| x.a.iter().all(|v| v.is_finite());
+    let e = exponential.then(|| {
+        undo(&mut e);
+        e
+    });
+    (finite(&p) && e.as_ref().is_none_or(finite)).then_some((e, p))
 }
 
 /// `sum_{k=0}^{13} B^k / (k + 1)!` grouped in powers of `B^4` (Paterson-Stockmeyer):
@@ -281,6 +301,8 @@ mod tests {
         let (w, z, h) = (385.0f64, 0.003, 2e-3);
         let a = square(2, &[0.0, h, -w * w * h, -2.0 * z * w * h]);
         let (e, p) = exp_phi1(&a).unwrap();
+        // phi1 alone is the same, to the bit
+        assert_eq!(phi1(&a).unwrap(), p);
         // with s = z w, wd = w sqrt(1 - z^2):
         // e^(At) = e^(-s t) [[cos + s/wd sin, sin/wd], [-w^2/wd sin, cos - s/wd sin]]
         let (s, wd) = (z * w, w * (1.0 - z * z).sqrt());

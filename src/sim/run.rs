@@ -91,6 +91,10 @@ pub struct Simulation {
     long: Option<long_step::Limits>,
     /// Long steps taken so far ([`crate::sim::long_step`]).
     long_steps: u64,
+    /// No long step starts before this time [s]: the end of the last one undone, whose span
+    /// held what stopped it (a station landing, a slider stopping), and a long step from inside
+    /// it meets the same.
+    long_after: f64,
     /// The evaluation at the output instant inside a long step.
     inside: Probe,
 }
@@ -119,6 +123,7 @@ impl Simulation {
             linear_run: 0,
             long,
             long_steps: 0,
+            long_after: f64::NEG_INFINITY,
             inside: Probe::default(),
         }
     }
@@ -247,6 +252,7 @@ impl Simulation {
             between = Some(mid);
         }
         if !slips {
+            self.long_after = end;
             self.state = start;
             first_stage(&self.model, &self.state, &mut self.scratch);
             return Ok(false);
@@ -371,6 +377,7 @@ impl Simulation {
             // both sliders slipping through a full step and the one after: one step may take both
             if !exponential
                 && self.long.is_some()
+                && t + eps >= self.long_after
                 && next_ctrl == f64::INFINITY
                 && target >= t + dt * (1.0 - 1e-6)
             {
