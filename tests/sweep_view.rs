@@ -188,3 +188,18 @@ fn a_bad_range_is_refused_with_the_key_and_its_range() {
         "{e}"
     );
 }
+
+#[test]
+fn a_malformed_axis_is_named_in_the_page_s_words() {
+    let mut h = harness();
+    open_sweep(&mut h, "terrain.height=0.02:0.06:3");
+    h.state_mut()
+        .sweep
+        .set_hook("sweep.axes", "terrain.height=0:0.1:0");
+    h.run_steps(2);
+    let e = h.state().sweep.error.clone().expect("refused");
+    assert!(
+        e.starts_with("sweep axis `terrain.height=0:0.1:0`: N must be") && !e.contains("--param"),
+        "{e}"
+    );
+}

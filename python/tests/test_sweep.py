@@ -13,8 +13,12 @@ import mrarm
 
 
 def linspace(start, stop, n):
-    """The values of the command line's `KEY=START:STOP:N`, computed as the core does."""
-    return [start * (1 - f) + stop * f for f in (i / (n - 1) if n > 1 else 0.0 for i in range(n))]
+    """The values of the command line's `KEY=START:STOP:N`, computed as the core does: the ends as
+    given, the values between them evenly spaced to 12 significant digits."""
+    if n == 1:
+        return [start]
+    between = [start * (1 - i / (n - 1)) + stop * (i / (n - 1)) for i in range(1, n - 1)]
+    return [start] + [float(f"{v:.11e}") for v in between] + [stop]
 
 
 GRID = {"terrain.height": linspace(0.02, 0.06, 3), "control.current1": linspace(0.0, 2.0, 4)}

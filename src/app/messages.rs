@@ -172,7 +172,7 @@ impl Messages {
 pub fn error_key(e: &SimError) -> Option<String> {
     match e {
         SimError::Invalid { key, .. } => Some(key.clone()),
-        SimError::Override { given, .. } => {
+        SimError::Override { given, .. } | SimError::Axis { given, .. } => {
             given.split_once('=').map(|(k, _)| k.trim().to_string())
         }
         _ => None,
@@ -220,6 +220,7 @@ pub fn describe(e: &SimError) -> String {
              wheels, so the robot would tip over; lower the payload or the arm's masses"
                 .to_string()
         }
+        SimError::Axis { given, reason } => format!("sweep axis `{given}`: {reason}"),
         SimError::TippedOver { t, limit, .. } => format!(
             "the robot tips over at t = {t:.2} s: its hull pitched past {:.0} degrees, more than the \
              model covers; lower the {}, the {} or the arm's masses",

@@ -240,7 +240,7 @@ impl SweepView {
                             .collect();
                     }
                     Ok(_) => self.error = Some("a sweep has one or two keys".into()),
-                    Err(e) => self.error = Some(e.to_string()),
+                    Err(e) => self.error = Some(super::messages::describe(&e)),
                 }
             }
             "sweep.metric" => self.metric = value.to_string(),

@@ -28,6 +28,13 @@ pub enum SimError {
         /// Why it was refused.
         reason: String,
     },
+    /// A sweep axis `KEY=START:STOP:N` (`--param`) is malformed.
+    Axis {
+        /// The axis as given.
+        given: String,
+        /// Why it was refused.
+        reason: String,
+    },
     /// A data file (road profile, measured motion) is unreadable or malformed.
     Data {
         /// The file.
@@ -90,6 +97,7 @@ impl fmt::Display for SimError {
                 allowed,
             } => write!(f, "invalid value for `{key}`: {value} (allowed: {allowed})"),
             SimError::Override { given, reason } => write!(f, "--set {given}: {reason}"),
+            SimError::Axis { given, reason } => write!(f, "--param {given}: {reason}"),
             SimError::Data {
                 file,
                 line: Some(line),

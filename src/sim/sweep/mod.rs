@@ -24,7 +24,7 @@ pub struct Axis {
 impl Axis {
     /// Parses `KEY=START:STOP:N` (N >= 1; N = 1 takes START).
     pub fn parse(spec: &str) -> SimResult<Axis> {
-        let bad = |reason: &str| SimError::Override {
+        let bad = |reason: &str| SimError::Axis {
             given: spec.to_string(),
             reason: format!("{reason}; expected KEY=START:STOP:N, e.g. terrain.height=0.02:0.06:5"),
         };
@@ -52,7 +52,9 @@ impl Axis {
     }
 
     /// `n` values evenly spaced from `start` to `stop` (n = 1 takes `start`), as
-    /// `KEY=START:STOP:N` gives them.
+    /// `KEY=START:STOP:N` gives them: the ends as given, the values between them to
+    /// [`GRID_DIGITS`] significant digits, so that a grid between decimal bounds runs (and
+    /// prints) the decimals, 0.03 and not 0.030000000000000002.
     pub fn new(key: &str, start: f64, stop: f64, n: usize) -> SimResult<Axis> {
         if !(1..=10_000).contains(&n) || !start.is_finite() || !stop.is_finite() {
             return Err(SimError::invalid(
@@ -63,12 +65,11 @@ impl Axis {
         }
         let values = (0..n)
             .map(|i| {
-                let f = if n == 1 {
-                    0.0
-                } else {
-                    i as f64 / (n - 1) as f64
-                };
-                start * (1.0 - f) + stop * f
+                if i == 0 || i + 1 == n {
+                    return if i == 0 { start } else { stop };
+                }
+                let f = i as f64 / (n - 1) as f64;
+                to_digits(start * (1.0 - f) + stop * f, GRID_DIGITS)
             })
             .collect();
         Ok(Axis {
@@ -76,6 +77,17 @@ impl Axis {
             values,
         })
     }
+}
+
+/// Significant digits [-] of a grid's values between its ends ([`Axis::new`]): far finer than
+/// any of its 10,000 steps, far coarser than the rounding of the spacing's arithmetic.
+pub const GRID_DIGITS: usize = 12;
+
+/// `v` rounded to `digits` significant decimal digits (the float nearest that decimal).
+fn to_digits(v: f64, digits: usize) -> f64 {
+    format!("{v:.*e}", digits.saturating_sub(1))
+        .parse()
+        .unwrap_or(v)
 }
 
 /// Refuses a grid of more than [`crate::sim::budget::MAX_SWEEP_POINTS`] points before any is
@@ -228,5 +240,41 @@ mod tests {
         assert!(Axis::new(ARM_C1, 0.0, f64::NAN, 3).is_err());
         assert!(Axis::new(ARM_C1, 0.0, 1.0, 0).is_err());
         assert_eq!(Axis::parse(&format!("{ARM_C1} = 1000:3000:3")).unwrap(), a);
+    }
+
+    /// Between decimal bounds the values are the decimals (their arithmetic alone gives
+    /// 0.030000000000000002 for the middle of 0.01 and 0.05), and the ends are as given.
+    #[test]
+    fn a_grid_between_decimals_runs_the_decimals() {
+        use crate::sim::scenario::registry::key::TERRAIN_HEIGHT;
+        let a = Axis::parse(&format!("{TERRAIN_HEIGHT}=0.01:0.05:3")).unwrap();
+        assert_eq!(a.values, vec![0.01, 0.03, 0.05]);
+        let b = Axis::new(TERRAIN_HEIGHT, 0.02, 0.06, 5).unwrap();
+        assert_eq!(b.values, vec![0.02, 0.03, 0.04, 0.05, 0.06]);
+        assert_eq!(
+            point_overrides(&[(TERRAIN_HEIGHT.to_string(), a.values[1])]),
+            vec![format!("{TERRAIN_HEIGHT}=0.03")]
+        );
+        // ends with more digits than the grid's stay as given; the values between them are
+        // within the grid's digits of the even spacing
+        let (start, stop) = (0.123456789012345, 0.923456789012345);
+        let c = Axis::new(TERRAIN_HEIGHT, start, stop, 4).unwrap();
+        assert_eq!((c.values[0], c.values[3]), (start, stop));
+        for (i, v) in c.values.iter().enumerate() {
+            let even = start + (stop - start) * i as f64 / 3.0;
+            assert!((v - even).abs() <= 1e-12 * even, "{i}: {v} {even}");
+        }
+    }
+
+    /// A malformed axis names the option it came with.
+    #[test]
+    fn a_bad_axis_says_param() {
+        let e = Axis::parse("terrain.height=0:0.1:0").unwrap_err();
+        assert!(matches!(e, SimError::Axis { .. }), "{e:?}");
+        let text = e.to_string();
+        assert!(
+            text.starts_with("--param terrain.height=0:0.1:0: N must be"),
+            "{text}"
+        );
     }
 }
