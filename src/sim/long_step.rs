@@ -22,7 +22,8 @@
 //!   or a wheel meeting the step, rings the mode, and there the 2 ms steps are taken;
 //! - both still slip the same way and the wheels are still calm at the step's end, and the
 //!   sliders at the output instant inside it, or the step is taken again as the driver's usual
-//!   step, from the same state.
+//!   step, from the same state; and no long step starts before the undone one's end, where what
+//!   undid it lies (the one from its middle was undone too, 11 times of 11 on the default run).
 //!
 //! The output instant inside a long step is sampled from a full evaluation at the state of the
 //! step's cubic Hermite interpolant (the states and rates at both ends, [`interpolate`]): an error

@@ -550,7 +550,7 @@ mod tests {
         let mut sim = Simulation::new(Model::build(&s, &presets::read_data).unwrap());
         let limits = sim.long.take().expect("the default robot takes long steps");
         let t_out = sim.model.output_period;
-        let (mut taken, mut undone) = (0, 0);
+        let (mut taken, mut undone, mut rolled_back) = (0, 0, 0);
         // the largest differences in |dC| [m], the joints [rad], F_z [N], R1 and R2 [N]
         let mut worst = [0.0f64; 4];
         for k in 1160..2300 {
@@ -585,12 +585,22 @@ mod tests {
             } else {
                 undone += 1;
                 assert!(between.is_empty());
+                // one tried and undone puts off the next to its end, where what undid it lies;
+                // one refused at its start (no RK4 step taken) puts off nothing
+                if tried.long_after == end {
+                    rolled_back += 1;
+                } else {
+                    assert_eq!(tried.long_after, f64::NEG_INFINITY);
+                }
                 assert_eq!(tried.state, sim.state);
                 assert_eq!(tried.scratch.rates(), sim.scratch.rates());
                 assert_eq!(tried.scratch.probe, sim.scratch.probe);
             }
         }
-        assert!(taken > 50 && undone > 0, "{taken} taken, {undone} undone");
+        assert!(
+            taken > 50 && undone > 0 && rolled_back > 0,
+            "{taken} taken, {undone} not, {rolled_back} of them undone after their step"
+        );
         // measured: 0.16 um, 0.17 urad, 0.51 N (of F_z's 2100 N range), 0.09 mN over 690 long
         // steps (without the wheels' check: 0.55 um, 9.7 N, at a station's landing)
         let bounds = [5e-7, 5e-7, 1.0, 5e-4];
