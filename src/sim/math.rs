@@ -120,6 +120,15 @@ fn small_sin_cos(x: f64) -> (f64, f64) {
     (x + (x * z) * sin_tail, 1.0 + z * cos_tail)
 }
 
+/// `x` rounded to `digits` significant decimal digits, as the nearest double of that decimal (so
+/// that it prints short): the designer's figures, a sweep grid's values. Decimal formatting and
+/// parsing are exact, the same bits on every target.
+pub fn round_sig(x: f64, digits: usize) -> f64 {
+    format!("{:.*e}", digits.saturating_sub(1), x)
+        .parse()
+        .unwrap_or(x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -8,6 +8,7 @@ use crate::sim::damper::bingham::Bingham;
 use crate::sim::damper::rotary_shear::{RotaryGeometry, RotaryShear};
 use crate::sim::damper::thermal::Thermal;
 use crate::sim::damper::{Damper, DamperKind};
+use crate::sim::math::round_sig;
 use crate::sim::scenario::DamperConfig;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -51,14 +52,6 @@ pub struct Curve {
     pub current: f64,
     /// `[speed, force]` pairs [m/s, N] or [rad/s, N m].
     pub points: Vec<[f64; 2]>,
-}
-
-/// `x` rounded to `digits` significant digits, as the nearest double of that decimal (so that
-/// it prints short).
-pub fn round_sig(x: f64, digits: usize) -> f64 {
-    format!("{:.*e}", digits.saturating_sub(1), x)
-        .parse()
-        .unwrap_or(x)
 }
 
 /// A figure as the designer prints it: four significant digits, integers as integers.

@@ -7,6 +7,7 @@ pub mod keys;
 pub mod table;
 
 use crate::sim::error::{SimError, SimResult};
+use crate::sim::math::round_sig;
 use crate::sim::metrics::Summary;
 use crate::sim::plant::model::{Model, ReadFile};
 use crate::sim::run::run;
@@ -64,12 +65,13 @@ impl Axis {
             ));
         }
         let values = (0..n)
-            .map(|i| {
-                if i == 0 || i + 1 == n {
-                    return if i == 0 { start } else { stop };
+            .map(|i| match i {
+                0 => start,
+                _ if i + 1 == n => stop,
+                _ => {
+                    let f = i as f64 / (n - 1) as f64;
+                    round_sig(start * (1.0 - f) + stop * f, GRID_DIGITS)
                 }
-                let f = i as f64 / (n - 1) as f64;
-                to_digits(start * (1.0 - f) + stop * f, GRID_DIGITS)
             })
             .collect();
         Ok(Axis {
@@ -82,13 +84,6 @@ impl Axis {
 /// Significant digits [-] of a grid's values between its ends ([`Axis::new`]): far finer than
 /// any of its 10,000 steps, far coarser than the rounding of the spacing's arithmetic.
 pub const GRID_DIGITS: usize = 12;
-
-/// `v` rounded to `digits` significant decimal digits (the float nearest that decimal).
-fn to_digits(v: f64, digits: usize) -> f64 {
-    format!("{v:.*e}", digits.saturating_sub(1))
-        .parse()
-        .unwrap_or(v)
-}
 
 /// Refuses a grid of more than [`crate::sim::budget::MAX_SWEEP_POINTS`] points before any is
 /// built.
