@@ -129,6 +129,12 @@ impl Scratch {
     pub fn rates(&self) -> &[f64; MAX_STATES] {
         &self.k[0]
     }
+
+    /// A buffer of rates that is free between steps: a later stage's, which the next RK4 step
+    /// writes before it reads it.
+    pub(crate) fn stage_buffer(&mut self) -> &mut [f64; MAX_STATES] {
+        &mut self.k[1]
+    }
 }
 
 /// A right-hand side `f(t, y, dy)` that writes `y'` into `dy`.
@@ -137,6 +143,8 @@ pub type Derivative<'a, const N: usize> = dyn FnMut(f64, &[f64; N], &mut [f64; N
 /// The classical RK4 step of `y' = f(t, y)` on the first `n` components of `y`, from `t` to
 /// `t + h`, whose first stage `k[0] = f(t, y)` has already been evaluated; `k` and `tmp` are
 /// scratch. Every integration in the core (the simulation, the damper rig) takes this step.
+/// The components from `n` up to the next multiple of four (within `N`) are stepped as well, on
+/// whatever `y` and `k` hold there: `f` must not read them (the simulation's are zero).
 pub fn rk4_finish_with<const N: usize>(
     y: &mut [f64; N],
     n: usize,
@@ -146,15 +154,36 @@ pub fn rk4_finish_with<const N: usize>(
     tmp: &mut [f64; N],
     f: &mut Derivative<N>,
 ) {
-    let y0 = *y;
+    // the sums run over whole vectors of four where the arrays allow (the lanes past `n` on
+    // entries nothing reads), and `y` holds the step's start until the last of them: the stages
+    // read it in place
+    let m = (n.div_ceil(LANES) * LANES).min(N);
     for (stage, frac) in [0.5, 0.5, 1.0].into_iter().enumerate() {
-        for i in 0..n {
-            tmp[i] = y0[i] + frac * h * k[stage][i];
-        }
+        let c = frac * h;
+        by_lanes(m, |i| tmp[i] = y[i] + c * k[stage][i]);
         let (_, rest) = k.split_at_mut(stage + 1);
         f(t + frac * h, tmp, &mut rest[0]);
     }
-    for i in 0..n {
-        y[i] = y0[i] + h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+    let c = h / 6.0;
+    by_lanes(m, |i| {
+        y[i] += c * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i])
+    });
+}
+
+/// Lanes of the vectors the stage sums run over [-]: four doubles, AVX's width.
+const LANES: usize = 4;
+
+/// Calls `f` on `0..m`, [`LANES`] indices at a time and then one at a time, so that the compiler
+/// turns each group into one vector operation.
+#[inline(always)]
+fn by_lanes(m: usize, mut f: impl FnMut(usize)) {
+    let whole = m / LANES * LANES;
+    for base in (0..whole).step_by(LANES) {
+        for lane in 0..LANES {
+            f(base + lane);
+        }
+    }
+    for i in whole..m {
+        f(i);
     }
 }

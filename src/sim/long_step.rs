@@ -177,23 +177,23 @@ pub fn span(t: f64, dt: f64, done: u64, t_out: f64, t_end: f64) -> Option<(f64, 
     Some((end, (next < end - 1e-6 * dt).then_some(next)))
 }
 
-/// The cubic Hermite interpolant at `t0 + theta h` of a step of `h` [s] from `y0` with rates
-/// `k0` to `y1` with rates `k1`, on the first `n` components (the rest zero).
+/// Writes into `y` the cubic Hermite interpolant at `t0 + theta h` of a step of `h` [s] from `y0`
+/// with rates `k0` to `y1` with rates `k1`, on the first `n` components (the rest left as they
+/// are).
 pub fn interpolate(
+    y: &mut [f64; MAX_STATES],
     n: usize,
     h: f64,
     theta: f64,
     (y0, k0): (&[f64; MAX_STATES], &[f64; MAX_STATES]),
     (y1, k1): (&[f64; MAX_STATES], &[f64; MAX_STATES]),
-) -> [f64; MAX_STATES] {
+) {
     let s = 1.0 - theta;
     let (a0, b0) = ((1.0 + 2.0 * theta) * s * s, theta * s * s * h);
     let (a1, b1) = (theta * theta * (3.0 - 2.0 * theta), -theta * theta * s * h);
-    let mut y = [0.0; MAX_STATES];
     for i in 0..n {
         y[i] = a0 * y0[i] + b0 * k0[i] + a1 * y1[i] + b1 * k1[i];
     }
-    y
 }
 
 #[cfg(test)]
@@ -244,10 +244,12 @@ mod tests {
         (y0[0], k0[0], y1[0], k1[0]) = (f(t0), df(t0), f(t0 + h), df(t0 + h));
         (y0[1], k0[1], y1[1], k1[1]) = (t0, 1.0, t0 + h, 1.0);
         for theta in [0.0, 0.25, 0.5, 0.9, 1.0] {
-            let y = interpolate(2, h, theta, (&y0, &k0), (&y1, &k1));
+            let mut y = [7.0; MAX_STATES];
+            interpolate(&mut y, 2, h, theta, (&y0, &k0), (&y1, &k1));
             assert!((y[0] - f(t0 + theta * h)).abs() < 1e-14, "{theta}");
             assert!((y[1] - (t0 + theta * h)).abs() < 1e-15, "{theta}");
-            assert_eq!(y[2], 0.0);
+            // past the first n components the state is left as it was
+            assert_eq!(y[2], 7.0);
         }
     }
 }

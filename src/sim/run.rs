@@ -18,7 +18,7 @@ use crate::sim::outputs::Sample;
 use crate::sim::plant::model::{Model, MAX_OMEGA_DT};
 use crate::sim::rhs::{rhs, Probe};
 use crate::sim::scenario::registry::key;
-use crate::sim::state::{State, MAX_STATES};
+use crate::sim::state::State;
 
 /// Joint deviation beyond which the small-oscillation arm model is declared diverged [rad].
 pub const MAX_JOINT_DEVIATION: f64 = 1.0;
@@ -95,6 +95,9 @@ pub struct Simulation {
     /// held what stopped it (a station landing, a slider stopping), and a long step from inside
     /// it meets the same.
     long_after: f64,
+    /// The state at the output instant inside a long step (its `y` written in place: a copy of
+    /// the whole state would cost as much as the rest of the sample's bookkeeping).
+    mid: State,
     /// The evaluation at the output instant inside a long step.
     inside: Probe,
 }
@@ -124,6 +127,7 @@ impl Simulation {
             long,
             long_steps: 0,
             long_after: f64::NEG_INFINITY,
+            mid: state,
             inside: Probe::default(),
         }
     }
@@ -233,23 +237,21 @@ impl Simulation {
         let probe = &self.scratch.probe;
         let mut slips = long_step::slipping(model, &self.state.y, probe, 0.0) == Some(signs)
             && limits.wheels_calm(model, self.scratch.rates());
-        let mut between = None;
-        if let (true, Some(ti)) = (slips, inside) {
+        let between = slips && inside.is_some();
+        if let (true, Some(ti)) = (between, inside) {
             let ends = ((&start.y, &k0), (&self.state.y, self.scratch.rates()));
+            let mid = &mut self.mid;
+            (mid.t, mid.command, mid.samples) = (ti, start.command, start.samples);
             let n = model.layout.len;
-            let mut mid = State {
-                t: ti,
-                y: long_step::interpolate(n, h, (ti - t) / h, ends.0, ends.1),
-                ..start
-            };
+            long_step::interpolate(&mut mid.y, n, h, (ti - t) / h, ends.0, ends.1);
             for (k, &o) in model.layout.damper.iter().enumerate() {
                 model.dampers[k].project(&probe.damper[k], &mut mid.y[o..o + DAMPER_SLOTS]);
             }
             self.inside = *probe;
-            let mut rates = [0.0; MAX_STATES];
-            rhs(model, ti, &mid.y, mid.command, &mut rates, &mut self.inside);
+            // the later stages' buffer is free until the next step
+            let rates = self.scratch.stage_buffer();
+            rhs(model, ti, &mid.y, mid.command, rates, &mut self.inside);
             slips = long_step::slipping(model, &mid.y, &self.inside, 0.0) == Some(signs);
-            between = Some(mid);
         }
         if !slips {
             self.long_after = end;
@@ -258,8 +260,8 @@ impl Simulation {
             return Ok(false);
         }
         check_state(model, &self.state)?;
-        if let Some(mid) = between {
-            on_sample(&Sample::from_probe(model, &mid, &self.inside));
+        if between {
+            on_sample(&Sample::from_probe(model, &self.mid, &self.inside));
             self.outputs_done += 1;
         }
         self.long_steps += 1;
