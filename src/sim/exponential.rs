@@ -21,7 +21,7 @@
 //! [`NEAR_PITCH_RATE`], [`NEAR_TEMPERATURE`]) and the command and the step stay the same (docs/accuracy.md, "The held arm's exponential step").
 
 use crate::sim::damper::{DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
-use crate::sim::phi::{exp_phi1, Square, MAX_STRIDE};
+use crate::sim::phi::{phi1, Square, MAX_STRIDE};
 use crate::sim::plant::model::Model;
 use crate::sim::rhs::{stage_rates, Probe};
 use crate::sim::state::{State, MAX_STATES};
@@ -127,7 +127,7 @@ impl Linearisation {
                 hj.set(ci, cj, h * columns[c][i]);
             }
         }
-        let (_, phi) = exp_phi1(&hj)?;
+        let phi = phi1(&hj)?;
         // columns padded as J's rows are
         let stride = hj.stride;
         let phi = (0..m * stride)
