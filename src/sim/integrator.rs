@@ -171,12 +171,12 @@ pub fn rk4_finish_with<const N: usize>(
 }
 
 /// Lanes of the vectors the stage sums run over [-]: four doubles, AVX's width.
-const LANES: usize = 4;
+pub(crate) const LANES: usize = 4;
 
 /// Calls `f` on `0..m`, [`LANES`] indices at a time and then one at a time, so that the compiler
 /// turns each group into one vector operation.
 #[inline(always)]
-fn by_lanes(m: usize, mut f: impl FnMut(usize)) {
+pub(crate) fn by_lanes(m: usize, mut f: impl FnMut(usize)) {
     let whole = m / LANES * LANES;
     for base in (0..whole).step_by(LANES) {
         for lane in 0..LANES {

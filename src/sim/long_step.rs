@@ -31,6 +31,7 @@
 
 use crate::sim::damper::bingham::Bingham;
 use crate::sim::damper::SLOT_ELASTIC;
+use crate::sim::integrator::{by_lanes, LANES};
 use crate::sim::math::Libm;
 use crate::sim::plant::model::Model;
 use crate::sim::plant::Plant;
@@ -178,8 +179,9 @@ pub fn span(t: f64, dt: f64, done: u64, t_out: f64, t_end: f64) -> Option<(f64, 
 }
 
 /// Writes into `y` the cubic Hermite interpolant at `t0 + theta h` of a step of `h` [s] from `y0`
-/// with rates `k0` to `y1` with rates `k1`, on the first `n` components (the rest left as they
-/// are).
+/// with rates `k0` to `y1` with rates `k1`, on the first `n` components and those up to the next
+/// multiple of four (one vector operation each; the simulation's are zeros), the rest left as
+/// they are.
 pub fn interpolate(
     y: &mut [f64; MAX_STATES],
     n: usize,
@@ -191,9 +193,10 @@ pub fn interpolate(
     let s = 1.0 - theta;
     let (a0, b0) = ((1.0 + 2.0 * theta) * s * s, theta * s * s * h);
     let (a1, b1) = (theta * theta * (3.0 - 2.0 * theta), -theta * theta * s * h);
-    for i in 0..n {
-        y[i] = a0 * y0[i] + b0 * k0[i] + a1 * y1[i] + b1 * k1[i];
-    }
+    let m = (n.div_ceil(LANES) * LANES).min(MAX_STATES);
+    by_lanes(m, |i| {
+        y[i] = a0 * y0[i] + b0 * k0[i] + a1 * y1[i] + b1 * k1[i]
+    });
 }
 
 #[cfg(test)]
@@ -248,8 +251,8 @@ mod tests {
             interpolate(&mut y, 2, h, theta, (&y0, &k0), (&y1, &k1));
             assert!((y[0] - f(t0 + theta * h)).abs() < 1e-14, "{theta}");
             assert!((y[1] - (t0 + theta * h)).abs() < 1e-15, "{theta}");
-            // past the first n components the state is left as it was
-            assert_eq!(y[2], 7.0);
+            // up to the fourth component the interpolant of the zeros there, then as it was
+            assert_eq!(y[2..5], [0.0, 0.0, 7.0]);
         }
     }
 }
