@@ -143,8 +143,8 @@ pub type Derivative<'a, const N: usize> = dyn FnMut(f64, &[f64; N], &mut [f64; N
 /// The classical RK4 step of `y' = f(t, y)` on the first `n` components of `y`, from `t` to
 /// `t + h`, whose first stage `k[0] = f(t, y)` has already been evaluated; `k` and `tmp` are
 /// scratch. Every integration in the core (the simulation, the damper rig) takes this step.
-/// The components from `n` up to the next multiple of four (within `N`) are stepped as well, on
-/// whatever `y` and `k` hold there: `f` must not read them (the simulation's are zero).
+/// The components from `n` up to the next multiple of four (within `N`) are stepped as well,
+/// from whatever `y` and `k` hold there (zeros in the simulation's state, which nothing reads).
 pub fn rk4_finish_with<const N: usize>(
     y: &mut [f64; N],
     n: usize,

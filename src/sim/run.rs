@@ -95,8 +95,8 @@ pub struct Simulation {
     /// held what stopped it (a station landing, a slider stopping), and a long step from inside
     /// it meets the same.
     long_after: f64,
-    /// The state at the output instant inside a long step (its `y` written in place: a copy of
-    /// the whole state would cost as much as the rest of the sample's bookkeeping).
+    /// The state at the output instant inside a long step (its `y` written in place, not built
+    /// and copied anew by each long step).
     mid: State,
     /// The evaluation at the output instant inside a long step.
     inside: Probe,
