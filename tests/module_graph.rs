@@ -15,6 +15,7 @@ const LAYERS: [(&str, &[&str]); 6] = [
         &[
             "error",
             "math",
+            "lanes",
             "phi",
             "budget",
             "spline",

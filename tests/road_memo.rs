@@ -72,7 +72,7 @@ fn the_road_read_back_at_the_same_instant_is_the_road_looked_up() {
         }
         // the stations are on the road's relief at these instants: the memo holds something
         let busy = evaluate(&m, &states[1], Probe::default()).1;
-        assert!(busy.road.at.iter().any(|&(z, _)| z != 0.0), "{name}");
+        assert!(busy.road.height.iter().any(|&z| z != 0.0), "{name}");
     }
 }
 
@@ -83,7 +83,8 @@ fn a_memo_of_another_instant_is_not_read() {
         let (dy_fresh, p_fresh) = evaluate(&m, &states[1], Probe::default());
         let (_, p_before) = evaluate(&m, &states[0], Probe::default());
         assert_ne!(
-            p_before.road.at, p_fresh.road.at,
+            (p_before.road.height, p_before.road.slope),
+            (p_fresh.road.height, p_fresh.road.slope),
             "{name}: the road moved on"
         );
         let (dy, p) = evaluate(&m, &states[1], p_before);

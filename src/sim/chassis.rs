@@ -12,6 +12,7 @@
 use crate::sim::arm::{ArmModel, G};
 use crate::sim::error::{SimError, SimResult};
 use crate::sim::scenario::Chassis;
+use crate::sim::state::MAX_WHEELS;
 
 /// Largest share of the pitch inertia about O that the arm's masses may have before a one-way run
 /// with a simulated chassis warns [-]. Measured on the default robot with the whole chassis scaled
@@ -134,6 +135,44 @@ pub struct ChassisModel {
     pub hinge: [f64; 2],
     /// Forward speed [m/s].
     pub speed: f64,
+    /// The per-station values again, in arrays padded with zeros (what the right-hand side reads).
+    pub lanes: StationLanes,
+}
+
+/// [`ChassisModel`]'s per-station values in fixed arrays, zero past the last station: the
+/// right-hand side works on whole groups of [`crate::sim::lanes::LANES`] stations, which the
+/// compiler turns into vector operations.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StationLanes {
+    /// Station offsets `a_i` [m].
+    pub a: [f64; MAX_WHEELS],
+    /// Static suspension forces `S_i` [N].
+    pub suspension_static: [f64; MAX_WHEELS],
+    /// Static contact loads `W_i` [N].
+    pub contact_static: [f64; MAX_WHEELS],
+    /// Static clearances [m].
+    pub gap: [f64; MAX_WHEELS],
+}
+
+impl StationLanes {
+    fn of(
+        stations: &[f64],
+        suspension_static: &[f64],
+        contact_static: &[f64],
+        gap: &[f64],
+    ) -> Self {
+        let pad = |v: &[f64]| {
+            let mut a = [0.0; MAX_WHEELS];
+            a[..v.len()].copy_from_slice(v);
+            a
+        };
+        StationLanes {
+            a: pad(stations),
+            suspension_static: pad(suspension_static),
+            contact_static: pad(contact_static),
+            gap: pad(gap),
+        }
+    }
 }
 
 impl ChassisModel {
@@ -156,10 +195,11 @@ impl ChassisModel {
                 .sum::<f64>();
 
         let (suspension_static, gap) = static_loads(c, total_mass, mx)?;
-        let contact_static = suspension_static
+        let contact_static: Vec<f64> = suspension_static
             .iter()
             .map(|s| (s + c.wheel_mass * G).max(0.0))
             .collect();
+        let lanes = StationLanes::of(&c.wheel_x, &suspension_static, &contact_static, &gap);
         Ok(ChassisModel {
             stations: c.wheel_x.clone(),
             wheel_radius: c.wheel_radius,
@@ -179,6 +219,7 @@ impl ChassisModel {
             inertia_o,
             hinge: a,
             speed: c.speed,
+            lanes,
         })
     }
 

@@ -9,6 +9,7 @@
 
 use crate::sim::damper::{DAMPER_SLOTS, HOLD_MARGIN};
 use crate::sim::exponential::Linearisation;
+use crate::sim::lanes::by_lanes;
 use crate::sim::plant::model::Model;
 use crate::sim::rhs::{rhs, stage_rates, Probe};
 use crate::sim::state::{State, MAX_STATES};
@@ -157,33 +158,14 @@ pub fn rk4_finish_with<const N: usize>(
     // the sums run over whole vectors of four where the arrays allow (the lanes past `n` on
     // entries nothing reads), and `y` holds the step's start until the last of them: the stages
     // read it in place
-    let m = (n.div_ceil(LANES) * LANES).min(N);
     for (stage, frac) in [0.5, 0.5, 1.0].into_iter().enumerate() {
         let c = frac * h;
-        by_lanes(m, |i| tmp[i] = y[i] + c * k[stage][i]);
+        by_lanes(n, N, |i| tmp[i] = y[i] + c * k[stage][i]);
         let (_, rest) = k.split_at_mut(stage + 1);
         f(t + frac * h, tmp, &mut rest[0]);
     }
     let c = h / 6.0;
-    by_lanes(m, |i| {
+    by_lanes(n, N, |i| {
         y[i] += c * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i])
     });
-}
-
-/// Lanes of the vectors the stage sums run over [-]: four doubles, AVX's width.
-pub(crate) const LANES: usize = 4;
-
-/// Calls `f` on `0..m`, [`LANES`] indices at a time and then one at a time, so that the compiler
-/// turns each group into one vector operation.
-#[inline(always)]
-pub(crate) fn by_lanes(m: usize, mut f: impl FnMut(usize)) {
-    let whole = m / LANES * LANES;
-    for base in (0..whole).step_by(LANES) {
-        for lane in 0..LANES {
-            f(base + lane);
-        }
-    }
-    for i in whole..m {
-        f(i);
-    }
 }

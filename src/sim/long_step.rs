@@ -31,7 +31,7 @@
 
 use crate::sim::damper::bingham::Bingham;
 use crate::sim::damper::SLOT_ELASTIC;
-use crate::sim::integrator::{by_lanes, LANES};
+use crate::sim::lanes::by_lanes;
 use crate::sim::math::Libm;
 use crate::sim::plant::model::Model;
 use crate::sim::plant::Plant;
@@ -193,8 +193,7 @@ pub fn interpolate(
     let s = 1.0 - theta;
     let (a0, b0) = ((1.0 + 2.0 * theta) * s * s, theta * s * s * h);
     let (a1, b1) = (theta * theta * (3.0 - 2.0 * theta), -theta * theta * s * h);
-    let m = (n.div_ceil(LANES) * LANES).min(MAX_STATES);
-    by_lanes(m, |i| {
+    by_lanes(n, MAX_STATES, |i| {
         y[i] = a0 * y0[i] + b0 * k0[i] + a1 * y1[i] + b1 * k1[i]
     });
 }

@@ -29,6 +29,7 @@ pub mod frf;
 pub mod identify;
 pub mod integrator;
 pub mod iso8608;
+pub mod lanes;
 pub mod linear;
 pub mod long_step;
 pub mod math;

@@ -46,15 +46,18 @@ pub struct Probe {
 pub struct RoadMemo {
     /// The hull's world x [m] the memo holds the road for (infinite: none).
     pub x: f64,
-    /// Height and slope under each station.
-    pub at: [(f64, f64); MAX_WHEELS],
+    /// Contact height under each station [m].
+    pub height: [f64; MAX_WHEELS],
+    /// Slope of the contact height under each station [-].
+    pub slope: [f64; MAX_WHEELS],
 }
 
 impl Default for RoadMemo {
     fn default() -> Self {
         RoadMemo {
             x: f64::INFINITY,
-            at: [(0.0, 0.0); MAX_WHEELS],
+            height: [0.0; MAX_WHEELS],
+            slope: [0.0; MAX_WHEELS],
         }
     }
 }

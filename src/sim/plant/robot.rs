@@ -6,13 +6,14 @@ use super::Probe;
 use crate::sim::control::laws::DamperView;
 use crate::sim::control::Sensors;
 use crate::sim::damper::{DAMPER_SLOTS, HOLD_MARGIN, SLOT_ENERGY, SLOT_TEMPERATURE};
+use crate::sim::lanes::by_lanes;
 use crate::sim::math::Libm;
 use crate::sim::motion::BaseMotion;
 use crate::sim::plant::coupled::{coupled_accelerations, Angles};
 use crate::sim::plant::model::Model;
 use crate::sim::plant::{Column, Sample};
 use crate::sim::scenario::Coupling;
-use crate::sim::state::{Layout, State, MAX_STATES};
+use crate::sim::state::{Layout, State, MAX_STATES, MAX_WHEELS};
 use nalgebra::Complex;
 
 /// Right-hand side of the robot. With `OUTPUTS` false (RK4's later stages) the probe gets only
@@ -44,39 +45,49 @@ pub fn rhs<const OUTPUTS: bool>(
         sc = theta.lsin_cos();
         let (s, c) = sc;
         let x_hull = ch.speed * t;
-        // every per-station slice has the same length: the loop's indexing needs no checks
         let n = lay.wheels;
-        let (stations, statics) = (&ch.stations[..n], &ch.contact_static[..n]);
-        let (gaps, preloads) = (&ch.gap[..n], &ch.suspension_static[..n]);
-        let (zw, dzw) = (&y[lay.wheel..][..n], &y[lay.wheel_rate..][..n]);
-        dy[lay.wheel..][..n].copy_from_slice(dzw);
-        let ddzw = &mut dy[lay.wheel_rate..][..n];
-        let contacts = &mut p.contact[..n];
+        // the stations' forces in whole groups of lanes (vector operations), from windows of
+        // MAX_WHEELS states (MAX_STATES leaves room for them behind the wheels and their rates);
+        // the lanes past `n` compute from the arrays' padding and the states that follow, and
+        // are never read
+        let zw: &[f64; MAX_WHEELS] = y[lay.wheel..][..MAX_WHEELS].try_into().unwrap();
+        let dzw: &[f64; MAX_WHEELS] = y[lay.wheel_rate..][..MAX_WHEELS].try_into().unwrap();
         let a_c = dtheta * c;
         // the road depends on the instant alone: a second evaluation there reads it back
-        let fresh = p.road.x != x_hull;
-        p.road.x = x_hull;
-        let road = &mut p.road.at[..n];
-        for i in 0..n {
-            let a = stations[i];
-            let (ze, slope) = if fresh {
-                road[i] = model.track.at(&model.road, x_hull + a);
-                road[i]
-            } else {
-                road[i]
-            };
-            let w = statics[i];
-            let contact =
-                (w + ch.k_t * (ze - zw[i] - gaps[i]) + ch.c_t * (slope * ch.speed - dzw[i]))
-                    .max(0.0);
-            let fs = ch.k_s * (zw[i] - z - a * s) + ch.c_s * (dzw[i] - dz - a * a_c);
-            ddzw[i] = (contact - w - fs) * ch.inv_wheel_mass;
-            if OUTPUTS {
-                contacts[i] = contact;
+        if p.road.x != x_hull {
+            p.road.x = x_hull;
+            for i in 0..n {
+                (p.road.height[i], p.road.slope[i]) =
+                    model.track.at(&model.road, x_hull + ch.stations[i]);
             }
-            let f = preloads[i] + fs;
-            sum_f += f;
-            sum_m += f * a * c;
+        }
+        let (road, l) = (&p.road, &ch.lanes);
+        let mut contact = [0.0; MAX_WHEELS];
+        let mut ddzw = [0.0; MAX_WHEELS];
+        // each station's force on the hull, and that force's moment about O
+        let mut f = [0.0; MAX_WHEELS];
+        let mut fm = [0.0; MAX_WHEELS];
+        by_lanes(n, MAX_WHEELS, |i| {
+            let (a, w) = (l.a[i], l.contact_static[i]);
+            contact[i] = (w
+                + ch.k_t * (road.height[i] - zw[i] - l.gap[i])
+                + ch.c_t * (road.slope[i] * ch.speed - dzw[i]))
+                .max(0.0);
+            let fs = ch.k_s * (zw[i] - z - a * s) + ch.c_s * (dzw[i] - dz - a * a_c);
+            ddzw[i] = (contact[i] - w - fs) * ch.inv_wheel_mass;
+            f[i] = l.suspension_static[i] + fs;
+            fm[i] = f[i] * a * c;
+        });
+        // one pass over the stations for the sums (in their order) and the stores (a loop of its
+        // own for each store would be a call to memcpy)
+        for i in 0..n {
+            dy[lay.wheel + i] = dzw[i];
+            dy[lay.wheel_rate + i] = ddzw[i];
+            if OUTPUTS {
+                p.contact[i] = contact[i];
+            }
+            sum_f += f[i];
+            sum_m += fm[i];
         }
         dy[lay.hull] = dz;
         dy[lay.hull + 1] = dtheta;
