@@ -8,7 +8,12 @@ const [pkg, seconds = "8", repeats = "30"] = process.argv.slice(2);
 const require = createRequire(import.meta.url);
 const { Bench } = require(path.resolve(pkg, "mrarm_bench_wasm.js"));
 const bench = new Bench(Number(seconds));
-let checksum = bench.run(); // warm-up (and the JIT's tiers)
+// warm-up: V8 runs a module first as its baseline compiler made it and recompiles the hot
+// functions with its optimising one in the background, which takes many runs; the timed runs are
+// of the optimised code, as native's are of code compiled ahead (one warm-up run left most of ten
+// timed runs in the baseline tier, at a third of the speed)
+let checksum = bench.run();
+for (const until = performance.now() + 1000; performance.now() < until; ) checksum = bench.run();
 const ms = [];
 for (let i = 0; i < Number(repeats); i++) {
   const t0 = performance.now();

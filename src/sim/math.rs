@@ -120,6 +120,21 @@ fn small_sin_cos(x: f64) -> (f64, f64) {
     (x + (x * z) * sin_tail, 1.0 + z * cos_tail)
 }
 
+/// The larger of `x` and `floor`, for a `floor` that is not NaN: `x.max(floor)` (a NaN `x` gives
+/// `floor`) as one comparison, except that of two zeros it gives `floor`. `f64::max` must ignore a
+/// NaN, and wasm's own `max` instruction propagates one, so on wasm `f64::max` is a call to
+/// `fmax`: in the right-hand side's contact forces, the step limit and the metrics' peaks those
+/// calls took about 4 % of the core's time there. Natively the comparison is one `maxsd` (or a
+/// vector `maxpd`), where `f64::max` needs a second comparison for the NaN.
+#[inline(always)]
+pub fn at_least(x: f64, floor: f64) -> f64 {
+    if x > floor {
+        x
+    } else {
+        floor
+    }
+}
+
 /// `x` rounded to `digits` significant decimal digits, as the nearest double of that decimal (so
 /// that it prints short): the designer's figures, a sweep grid's values. Decimal formatting and
 /// parsing are exact, the same bits on every target.

@@ -1,5 +1,6 @@
 //! Metrics of a run (MODEL.md section 9), accumulated over the output samples.
 
+use crate::sim::math::at_least;
 use crate::sim::outputs::Sample;
 use crate::sim::plant::model::Model;
 use crate::sim::state::MAX_WHEELS;
@@ -168,9 +169,9 @@ impl Metrics {
         self.sum_b2 += b * b;
         self.sum_c2 += c * c;
         self.sum_cz2 += x.d_c[1] * x.d_c[1];
-        s.peak_d_b = s.peak_d_b.max(b);
-        s.peak_d_c = s.peak_d_c.max(c);
-        s.peak_d_c_z = s.peak_d_c_z.max(x.d_c[1].abs());
+        s.peak_d_b = at_least(b, s.peak_d_b);
+        s.peak_d_c = at_least(c, s.peak_d_c);
+        s.peak_d_c_z = at_least(x.d_c[1].abs(), s.peak_d_c_z);
         if c > self.band {
             s.settling_time_c = x.t;
         }
@@ -184,8 +185,8 @@ impl Metrics {
             self.sum_r2[k] += x.r[k] * x.r[k];
             self.sum_power += x.i[k] * x.i[k] * self.coil_resistance[k];
         }
-        s.peak_r1 = s.peak_r1.max(x.r[0].abs());
-        s.peak_r2 = s.peak_r2.max(x.r[1].abs());
+        s.peak_r1 = at_least(x.r[0].abs(), s.peak_r1);
+        s.peak_r2 = at_least(x.r[1].abs(), s.peak_r2);
         s.energy_1 = x.energy[0];
         s.energy_2 = x.energy[1];
         s.temperature_end = x.temperature;

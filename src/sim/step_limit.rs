@@ -4,6 +4,7 @@
 //! prototype), so a fixed step is either far too small at rest or too large in a fast stroke. The
 //! driver shortens each automatic step so that `rate * dt <= STIFF_RATE_DT` for every damper.
 
+use crate::sim::math::at_least;
 use crate::sim::plant::model::Model;
 use crate::sim::rhs::Probe;
 
@@ -26,9 +27,9 @@ pub fn step_limit(model: &Model, p: &Probe) -> f64 {
         .damper
         .iter()
         .map(|d| d.stiffness_rate)
-        .fold(0.0, f64::max);
+        .fold(0.0, |m, r| at_least(r, m));
     if rate > 0.0 {
-        model.dt.min((STIFF_RATE_DT / rate).max(MIN_STEP))
+        model.dt.min(at_least(STIFF_RATE_DT / rate, MIN_STEP))
     } else {
         model.dt
     }

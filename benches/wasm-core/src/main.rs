@@ -9,7 +9,12 @@ fn main() -> Result<(), String> {
     let arg = |i: usize, default: f64| args.get(i).and_then(|a| a.parse().ok()).unwrap_or(default);
     let (seconds, repeats) = (arg(1, 8.0), arg(2, 30.0) as usize);
     let bench = Bench::new(seconds)?;
-    let mut checksum = bench.run()?; // warm-up
+    // warm-up, one second as in bench.mjs (where V8 needs it to optimise the module)
+    let mut checksum = bench.run()?;
+    let warm = Instant::now();
+    while warm.elapsed().as_secs_f64() < 1.0 {
+        checksum = bench.run()?;
+    }
     let mut ms = Vec::with_capacity(repeats);
     for _ in 0..repeats {
         let t0 = Instant::now();

@@ -7,7 +7,7 @@ use crate::sim::control::laws::DamperView;
 use crate::sim::control::Sensors;
 use crate::sim::damper::{DAMPER_SLOTS, HOLD_MARGIN, SLOT_ENERGY, SLOT_TEMPERATURE};
 use crate::sim::lanes::by_lanes;
-use crate::sim::math::Libm;
+use crate::sim::math::{at_least, Libm};
 use crate::sim::motion::BaseMotion;
 use crate::sim::plant::coupled::{coupled_accelerations, Angles};
 use crate::sim::plant::model::Model;
@@ -69,10 +69,11 @@ pub fn rhs<const OUTPUTS: bool>(
         let mut fm = [0.0; MAX_WHEELS];
         by_lanes(n, MAX_WHEELS, |i| {
             let (a, w) = (l.a[i], l.contact_static[i]);
-            contact[i] = (w
-                + ch.k_t * (road.height[i] - zw[i] - l.gap[i])
-                + ch.c_t * (road.slope[i] * ch.speed - dzw[i]))
-                .max(0.0);
+            contact[i] = at_least(
+                w + ch.k_t * (road.height[i] - zw[i] - l.gap[i])
+                    + ch.c_t * (road.slope[i] * ch.speed - dzw[i]),
+                0.0,
+            );
             let fs = ch.k_s * (zw[i] - z - a * s) + ch.c_s * (dzw[i] - dz - a * a_c);
             ddzw[i] = (contact[i] - w - fs) * ch.inv_wheel_mass;
             f[i] = l.suspension_static[i] + fs;
