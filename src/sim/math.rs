@@ -120,19 +120,21 @@ fn small_sin_cos(x: f64) -> (f64, f64) {
     (x + (x * z) * sin_tail, 1.0 + z * cos_tail)
 }
 
-/// The larger of `x` and `floor`, for a `floor` that is not NaN: `x.max(floor)` (a NaN `x` gives
-/// `floor`) as one comparison, except that of two zeros it gives `floor`. `f64::max` must ignore a
-/// NaN, and wasm's own `max` instruction propagates one, so on wasm `f64::max` is a call to
-/// `fmax`: in the right-hand side's contact forces, the step limit and the metrics' peaks those
-/// calls took about 4 % of the core's time there. Natively the comparison is one `maxsd` (or a
-/// vector `maxpd`), where `f64::max` needs a second comparison for the NaN.
+/// The larger of `x` and `floor`, for a `floor` that is not NaN: `x.max(floor)`, a NaN `x` giving
+/// `floor`. `f64::max` must ignore a NaN and wasm's own `max` instruction propagates one, so on
+/// wasm `f64::max` is a call to `fmax`, which also keeps a loop of them from becoming vector
+/// operations: there this is one comparison instead (the contact forces' calls took about 4 % of
+/// the core's time in wasm, and 16 % with the lanes they kept scalar). Natively `f64::max` stays:
+/// a comparison there becomes a branch where an operand comes from memory, which measured 1.5 %
+/// slower on the default run. The two differ only for two zeros of opposite signs, which no
+/// caller meets (the contact loads, the step limit's rates and the metrics' peaks are sums with a
+/// positive or +0 term, or magnitudes), so native and wasm keep the same bits.
 #[inline(always)]
 pub fn at_least(x: f64, floor: f64) -> f64 {
-    if x > floor {
-        x
-    } else {
-        floor
-    }
+    #[cfg(target_family = "wasm")]
+    return if x > floor { x } else { floor };
+    #[cfg(not(target_family = "wasm"))]
+    x.max(floor)
 }
 
 /// `x` rounded to `digits` significant decimal digits, as the nearest double of that decimal (so
@@ -178,5 +180,22 @@ mod tests {
         }
         let (s, c) = f64::NAN.lsin_cos();
         assert!(s.is_nan() && c.is_nan());
+    }
+
+    /// `at_least` is `f64::max` for a floor that is not NaN, a NaN `x` included (the same on
+    /// wasm, where it is a comparison: `wasm-check` runs the core there).
+    #[test]
+    fn at_least_is_max_with_a_floor() {
+        for (x, floor) in [
+            (2.0, 1.0),
+            (1.0, 2.0),
+            (-3.0, 0.0),
+            (0.5, 0.5),
+            (f64::INFINITY, 0.0),
+        ] {
+            assert_eq!(at_least(x, floor), x.max(floor), "{x} {floor}");
+        }
+        assert_eq!(at_least(f64::NAN, 0.0), 0.0);
+        assert_eq!(at_least(f64::NEG_INFINITY, -1.0), -1.0);
     }
 }
