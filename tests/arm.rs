@@ -242,12 +242,12 @@ fn two_way_coupling_conserves_energy_without_damping() {
         for i in 0..lay.wheels {
             let zw = y[lay.wheel + i];
             let dzw = y[lay.wheel_rate + i];
-            let es = zw - z - ch.stations[i] * s;
+            let es = zw - z - ch.stations()[i] * s;
             let et = -zw;
             e += 0.5 * ch.wheel_mass * dzw * dzw + G * ch.wheel_mass * zw;
-            e += ch.suspension_static[i] * es + 0.5 * ch.k_s * es * es;
+            e += ch.suspension_static()[i] * es + 0.5 * ch.k_s * es * es;
             // the contact only pushes: beyond lift-off its potential stays constant
-            let w = ch.contact_static[i];
+            let w = ch.contact_static()[i];
             e += if w + ch.k_t * et >= 0.0 {
                 w * et + 0.5 * ch.k_t * et * et
             } else {

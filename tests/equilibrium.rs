@@ -54,17 +54,17 @@ fn static_loads_balance_weight_and_moment() {
     let model = common::preset_model("default", &[]);
     let ch = &model.chassis;
     let g = mrarm::sim::arm::G;
-    let weight = (ch.total_mass + ch.stations.len() as f64 * ch.wheel_mass) * g;
+    let weight = (ch.total_mass + ch.stations().len() as f64 * ch.wheel_mass) * g;
     assert!((ch.static_load() - weight).abs() < 1e-9 * weight);
     // moment of the suspension loads about the hull CG equals that of the arm's weight
     let m_s: f64 = ch
-        .stations
+        .stations()
         .iter()
-        .zip(&ch.suspension_static)
+        .zip(ch.suspension_static())
         .map(|(a, s)| a * s)
         .sum();
     let m_w = g * ch.total_mass * ch.cg_offset[0];
     assert!((m_s - m_w).abs() < 1e-9 * weight, "{m_s} vs {m_w}");
     // the arm sits forward, so the front station carries more than the rear one
-    assert!(ch.contact_static[4] > ch.contact_static[0]);
+    assert!(ch.contact_static()[4] > ch.contact_static()[0]);
 }

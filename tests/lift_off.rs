@@ -25,32 +25,35 @@ fn a_forward_centre_of_gravity_lifts_the_rear_stations() {
     let x_cg = ch.cg_offset[0];
     assert!(x_cg > 0.25 && x_cg < 0.44, "x_cg = {x_cg}");
     // complementarity: a station carries load or has clearance, never both, never pulls
-    for i in 0..ch.stations.len() {
-        assert!(ch.contact_static[i] >= 0.0);
-        assert!(ch.gap[i] >= 0.0);
-        assert!(ch.contact_static[i] == 0.0 || ch.gap[i] == 0.0);
+    for i in 0..ch.stations().len() {
+        assert!(ch.contact_static()[i] >= 0.0);
+        assert!(ch.gap()[i] >= 0.0);
+        assert!(ch.contact_static()[i] == 0.0 || ch.gap()[i] == 0.0);
     }
-    assert_eq!(ch.contact_static[0], 0.0, "{:?}", ch.contact_static);
-    assert!(ch.gap[0] > 0.0);
-    assert!(ch.contact_static[4] > ch.contact_static[3]);
+    assert_eq!(ch.contact_static()[0], 0.0, "{:?}", ch.contact_static());
+    assert!(ch.gap()[0] > 0.0);
+    assert!(ch.contact_static()[4] > ch.contact_static()[3]);
     // balance: total contact load is the weight, the loads' moment about O the weight's moment
-    let weight = (ch.total_mass + ch.stations.len() as f64 * ch.wheel_mass) * G;
+    let weight = (ch.total_mass + ch.stations().len() as f64 * ch.wheel_mass) * G;
     assert!((ch.static_load() - weight).abs() < 1e-9 * weight);
     let m: f64 = ch
-        .stations
+        .stations()
         .iter()
-        .zip(&ch.contact_static)
+        .zip(ch.contact_static())
         .map(|(a, w)| a * w)
         .sum();
-    let m_weight = G * (ch.total_mass * x_cg + ch.wheel_mass * ch.stations.iter().sum::<f64>());
+    let m_weight = G * (ch.total_mass * x_cg + ch.wheel_mass * ch.stations().iter().sum::<f64>());
     assert!((m - m_weight).abs() < 1e-9 * weight, "{m} vs {m_weight}");
     // the touching stations lie on one line of the rigid hull: their wheel deflections
     // W_i / k_t and spring deflections S_i / k_s add up to a linear function of a_i
     let d: Vec<(f64, f64)> = (0..5)
-        .filter(|&i| ch.contact_static[i] > 0.0)
+        .filter(|&i| ch.contact_static()[i] > 0.0)
         .map(|i| {
-            let s = ch.contact_static[i] - ch.wheel_mass * G;
-            (ch.stations[i], ch.contact_static[i] / ch.k_t + s / ch.k_s)
+            let s = ch.contact_static()[i] - ch.wheel_mass * G;
+            (
+                ch.stations()[i],
+                ch.contact_static()[i] / ch.k_t + s / ch.k_s,
+            )
         })
         .collect();
     assert!(d.len() >= 3);
@@ -61,8 +64,8 @@ fn a_forward_centre_of_gravity_lifts_the_rear_stations() {
     }
     // a lifted wheel's clearance continues that line: it would touch exactly at that sinkage
     let s0 = -ch.wheel_mass * G;
-    let d0 = -ch.gap[0] + s0 / ch.k_s; // hull point's push at station 1: w_1 + S_1 / k_s
-    let pred = d[0].1 + slope * (ch.stations[0] - d[0].0);
+    let d0 = -ch.gap()[0] + s0 / ch.k_s; // hull point's push at station 1: w_1 + S_1 / k_s
+    let pred = d[0].1 + slope * (ch.stations()[0] - d[0].0);
     assert!((d0 - pred).abs() < 1e-12, "{d0} vs {pred}");
 }
 

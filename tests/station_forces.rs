@@ -56,12 +56,12 @@ fn every_station_count_gives_each_station_its_own_force() {
         let x_hull = ch.speed * st.t;
         let (mut sum_f, mut sum_m, mut lifted) = (0.0, 0.0, 0);
         for i in 0..n {
-            let a = ch.stations[i];
+            let a = ch.stations()[i];
             let (zw, dzw) = (st.y[lay.wheel + i], st.y[lay.wheel_rate + i]);
             let (height, slope) = m.track.at(&m.road, x_hull + a);
-            let w = ch.contact_static[i];
+            let w = ch.contact_static()[i];
             let contact =
-                (w + ch.k_t * (height - zw - ch.gap[i]) + ch.c_t * (slope * ch.speed - dzw))
+                (w + ch.k_t * (height - zw - ch.gap()[i]) + ch.c_t * (slope * ch.speed - dzw))
                     .max(0.0);
             lifted += usize::from(contact == 0.0);
             let fs = ch.k_s * (zw - z - a * s) + ch.c_s * (dzw - dz - a * dtheta * c);
@@ -77,7 +77,7 @@ fn every_station_count_gives_each_station_its_own_force() {
                 "{n} stations: station {i}'s contact {} against {contact}",
                 p.contact[i]
             );
-            let f = ch.suspension_static[i] + fs;
+            let f = ch.suspension_static()[i] + fs;
             sum_f += f;
             sum_m += f * a * c;
         }

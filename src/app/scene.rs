@@ -159,8 +159,8 @@ pub fn bounds(model: &Model, s: &Sample) -> [f64; 4] {
     }
     let s = &on_road(model, s);
     let ch = &model.chassis;
-    let lo = ch.stations.iter().cloned().fold(f64::MAX, f64::min) - r - 0.30;
-    let hi = ch.stations.iter().cloned().fold(f64::MIN, f64::max) + r + 0.30;
+    let lo = ch.stations().iter().cloned().fold(f64::MAX, f64::min) - r - 0.30;
+    let hi = ch.stations().iter().cloned().fold(f64::MIN, f64::max) + r + 0.30;
     let theta = s.theta;
     let x_hull = s.x_a - (ch.hinge[0] * theta.cos() - ch.hinge[1] * theta.sin());
     let a = [s.x_a, model.hinge_height() + s.z_a];
@@ -241,18 +241,18 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
     sc.focus = robot_focus(model, s);
 
     // wheels: centres follow the wheel states (contact load gives the deflection of the track)
-    let lo = ch.stations.iter().cloned().fold(f64::MAX, f64::min);
-    let hi = ch.stations.iter().cloned().fold(f64::MIN, f64::max);
+    let lo = ch.stations().iter().cloned().fold(f64::MAX, f64::min);
+    let hi = ch.stations().iter().cloned().fold(f64::MIN, f64::max);
     let wheel_z: Vec<f64> = if model.motion.is_none() {
         (0..model.layout.wheels).map(|i| r + s.z_w[i]).collect()
     } else {
-        ch.stations
+        ch.stations()
             .iter()
             .map(|a| r + (to_world(DVec2::new(*a, 0.0)).y - model.cg_height))
             .collect()
     };
     let centres: Vec<DVec2> = ch
-        .stations
+        .stations()
         .iter()
         .zip(&wheel_z)
         .map(|(a, z)| DVec2::new(x_hull + a, *z))

@@ -98,8 +98,8 @@ fn static_loads(c: &Chassis, total_mass: f64, mx: f64) -> SimResult<(Vec<f64>, V
 /// Constant parameters of the chassis and its static equilibrium.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ChassisModel {
-    /// Station offsets `a_i` from O along the hull [m].
-    pub stations: Vec<f64>,
+    /// Number of road-wheel stations.
+    count: usize,
     /// Road-wheel radius [m].
     pub wheel_radius: f64,
     /// Unsprung mass per station [kg].
@@ -114,13 +114,6 @@ pub struct ChassisModel {
     pub k_t: f64,
     /// Contact damping [N s/m].
     pub c_t: f64,
-    /// Static suspension force per station `S_i` [N].
-    pub suspension_static: Vec<f64>,
-    /// Static contact load per station `W_i = S_i + m_w g` [N]; 0 for a station that lifts off.
-    pub contact_static: Vec<f64>,
-    /// Static clearance between a lifted station's wheel and the ground [m] (0 where it touches):
-    /// the wheel must move down this far before the contact pushes.
-    pub gap: Vec<f64>,
     /// Hull mass without the arm [kg].
     pub hull_mass: f64,
     /// Hull pitch inertia about O without the arm [kg m^2].
@@ -135,22 +128,24 @@ pub struct ChassisModel {
     pub hinge: [f64; 2],
     /// Forward speed [m/s].
     pub speed: f64,
-    /// The per-station values again, in arrays padded with zeros (what the right-hand side reads).
+    /// The per-station values in arrays padded with zeros: the right-hand side reads them whole,
+    /// everything else through [`ChassisModel::stations`] and its siblings.
     pub lanes: StationLanes,
 }
 
-/// [`ChassisModel`]'s per-station values in fixed arrays, zero past the last station: the
-/// right-hand side works on whole groups of [`crate::sim::lanes::LANES`] stations, which the
-/// compiler turns into vector operations.
+/// [`ChassisModel`]'s per-station values in fixed arrays, zero past the last station (their one
+/// store): the right-hand side works on whole groups of [`crate::sim::lanes::LANES`] stations,
+/// which the compiler turns into vector operations.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct StationLanes {
     /// Station offsets `a_i` [m].
     pub a: [f64; MAX_WHEELS],
     /// Static suspension forces `S_i` [N].
     pub suspension_static: [f64; MAX_WHEELS],
-    /// Static contact loads `W_i` [N].
+    /// Static contact loads `W_i = S_i + m_w g` [N]; 0 for a station that lifts off.
     pub contact_static: [f64; MAX_WHEELS],
-    /// Static clearances [m].
+    /// Static clearances between a lifted station's wheel and the ground [m] (0 where it
+    /// touches): the wheel must move down this far before the contact pushes.
     pub gap: [f64; MAX_WHEELS],
 }
 
@@ -201,7 +196,7 @@ impl ChassisModel {
             .collect();
         let lanes = StationLanes::of(&c.wheel_x, &suspension_static, &contact_static, &gap);
         Ok(ChassisModel {
-            stations: c.wheel_x.clone(),
+            count: c.wheel_x.len(),
             wheel_radius: c.wheel_radius,
             wheel_mass: c.wheel_mass,
             inv_wheel_mass: 1.0 / c.wheel_mass,
@@ -209,9 +204,6 @@ impl ChassisModel {
             c_s: c.suspension_damping,
             k_t: c.track_stiffness,
             c_t: c.track_damping,
-            suspension_static,
-            contact_static,
-            gap,
             hull_mass: c.mass,
             hull_inertia: c.pitch_inertia,
             total_mass,
@@ -223,6 +215,27 @@ impl ChassisModel {
         })
     }
 
+    /// Station offsets `a_i` from O along the hull [m], one per station.
+    pub fn stations(&self) -> &[f64] {
+        &self.lanes.a[..self.count]
+    }
+
+    /// Static suspension force per station `S_i` [N].
+    pub fn suspension_static(&self) -> &[f64] {
+        &self.lanes.suspension_static[..self.count]
+    }
+
+    /// Static contact load per station `W_i = S_i + m_w g` [N]; 0 for a station that lifts off.
+    pub fn contact_static(&self) -> &[f64] {
+        &self.lanes.contact_static[..self.count]
+    }
+
+    /// Static clearance per station between a lifted wheel and the ground [m] (0 where it
+    /// touches).
+    pub fn gap(&self) -> &[f64] {
+        &self.lanes.gap[..self.count]
+    }
+
     /// The arm's share of the pitch inertia about O, `(J_O - J_hull) / J_O` [-], with its masses at
     /// their nominal places: the measure of how valid one-way coupling is (0: exact).
     pub fn arm_inertia_share(&self) -> f64 {
@@ -231,7 +244,7 @@ impl ChassisModel {
 
     /// Total static track load `F_z,ref` [N].
     pub fn static_load(&self) -> f64 {
-        self.contact_static.iter().sum()
+        self.contact_static().iter().sum()
     }
 
     /// One-way hull accelerations `(z'', theta'')` from the total suspension force `sum_f` [N],

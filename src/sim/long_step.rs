@@ -87,7 +87,7 @@ impl Limits {
         }
         let ch = &model.chassis;
         let mut wheel_acceleration = [0.0; MAX_WHEELS];
-        for (a, load) in wheel_acceleration.iter_mut().zip(&ch.contact_static) {
+        for (a, load) in wheel_acceleration.iter_mut().zip(ch.contact_static()) {
             *a = LONG_STEP_LOAD_ERROR * load / (wheel.max(1e-300) * ch.wheel_mass);
         }
         Some(Limits { wheel_acceleration })

@@ -123,8 +123,9 @@ fn small_sin_cos(x: f64) -> (f64, f64) {
 /// The larger of `x` and `floor`, for a `floor` that is not NaN: `x.max(floor)`, a NaN `x` giving
 /// `floor`. `f64::max` must ignore a NaN and wasm's own `max` instruction propagates one, so on
 /// wasm `f64::max` is a call to `fmax`, which also keeps a loop of them from becoming vector
-/// operations: there this is one comparison instead (the contact forces' calls took about 4 % of
-/// the core's time in wasm, and 16 % with the lanes they kept scalar). Natively `f64::max` stays:
+/// operations: there this is one comparison instead (the calls took about 4 % of the core's time
+/// in wasm; with them gone from the contact loads, the step limit and the metrics' peaks, and the
+/// stations' lanes vectorised, the core ran 16 % faster there). Natively `f64::max` stays:
 /// a comparison there becomes a branch where an operand comes from memory, which measured 1.5 %
 /// slower on the default run. The two differ only for two zeros of opposite signs, which no
 /// caller meets (the contact loads, the step limit's rates and the metrics' peaks are sums with a

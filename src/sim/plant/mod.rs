@@ -157,7 +157,7 @@ impl Plant {
         match self {
             Plant::Robot => {
                 let speed = model.chassis.speed;
-                model.motion.is_none() && model.chassis.stations.iter().all(|&a| level(a, speed))
+                model.motion.is_none() && model.chassis.stations().iter().all(|&a| level(a, speed))
             }
             Plant::QuarterCar(qc) => level(0.0, qc.speed),
         }
@@ -214,7 +214,7 @@ impl Plant {
     /// Static contact load of each station [N] (the tyre's for the two-mass oscillator).
     pub fn static_loads(&self, model: &Model) -> Vec<f64> {
         match self {
-            Plant::Robot => model.chassis.contact_static.clone(),
+            Plant::Robot => model.chassis.contact_static().to_vec(),
             Plant::QuarterCar(qc) => vec![qc.static_load],
         }
     }
@@ -239,7 +239,7 @@ impl Plant {
     /// The output columns: MODEL.md section 12 for the robot, the oscillator's own otherwise.
     pub fn columns(&self, model: &Model) -> Vec<Column> {
         match self {
-            Plant::Robot => robot::columns(model.chassis.stations.len()),
+            Plant::Robot => robot::columns(model.chassis.stations().len()),
             Plant::QuarterCar(_) => quarter_car::columns(),
         }
     }

@@ -58,7 +58,7 @@ pub fn rhs<const OUTPUTS: bool>(
             p.road.x = x_hull;
             for i in 0..n {
                 (p.road.height[i], p.road.slope[i]) =
-                    model.track.at(&model.road, x_hull + ch.stations[i]);
+                    model.track.at(&model.road, x_hull + ch.lanes.a[i]);
             }
         }
         let (road, l) = (&p.road, &ch.lanes);
@@ -94,7 +94,7 @@ pub fn rhs<const OUTPUTS: bool>(
         dy[lay.hull + 1] = dtheta;
         p.x_hull = x_hull;
     } else if OUTPUTS {
-        p.contact[..ch.stations.len()].copy_from_slice(&ch.contact_static);
+        p.contact[..ch.stations().len()].copy_from_slice(ch.contact_static());
     }
 
     // --- arm state, damper geometry and forces (they do not depend on accelerations) ---
@@ -226,7 +226,7 @@ pub fn moves_linearly(model: &Model, state: &State, p: &Probe) -> bool {
         && model.motion.is_none()
         && p.contact[..n]
             .iter()
-            .zip(&model.chassis.contact_static[..n])
+            .zip(&model.chassis.contact_static()[..n])
             .all(|(f, w)| *f >= CONTACT_MARGIN * w)
 }
 
@@ -329,7 +329,7 @@ pub fn sample(model: &Model, state: &State, p: &Probe) -> Sample {
         let (dx, dz) = (w[0] - n[0], w[1] - n[1]);
         [c * dx + s * dz, -s * dx + c * dz]
     };
-    let n = model.chassis.stations.len();
+    let n = model.chassis.stations().len();
     let lay = &model.layout;
     // C'' = A'' + l1 (p1'' n1 - p1'^2 e1) + l2 (p2'' n2 - p2'^2 e2)
     let (w1, w2) = (b.dtheta + p.dq[0], b.dtheta + p.dq[0] + p.dq[1]);
@@ -448,11 +448,11 @@ pub fn road_input(model: &Model, w: f64) -> Vec<(String, Complex<f64>)> {
     } else {
         1.0
     };
-    let front = ch.stations.iter().cloned().fold(f64::MIN, f64::max);
+    let front = ch.stations().iter().cloned().fold(f64::MIN, f64::max);
     (0..model.layout.wheels)
         .map(|i| {
             let delay = if speed > 0.0 {
-                (front - ch.stations[i]) / speed
+                (front - ch.stations()[i]) / speed
             } else {
                 0.0
             };
