@@ -1,7 +1,8 @@
 //! Random in-range scenarios: slider keys drawn from their registry ranges, across every damper
 //! model, control law and coupling. Each run ends with finite metrics, a clear refusal before
-//! running, or a tip-over of a robot whose arm outweighs its suspension; none may diverge or
-//! panic.
+//! running, a tip-over of a robot whose arm outweighs its suspension, or an arm that swings past
+//! the model's range where a step half as long ends it at the same instant (the physics, not the
+//! integrator); none may diverge numerically or panic.
 
 use mrarm::presets;
 use mrarm::sim::damper::DamperModel;
@@ -46,6 +47,7 @@ proptest! {
             Err(SimError::Invalid { key, .. }) => { prop_assert!(!key.is_empty()); return Ok(()); }
             Err(e) => { prop_assert!(false, "{described}: refused without naming a key: {e}"); unreachable!() }
         };
+        let dt = model.dt;
         match mrarm::sim::run(model, false, &mut |_| {}) {
             Ok(r) => {
                 let m = &r.summary;
@@ -54,6 +56,16 @@ proptest! {
             }
             // a robot that falls over is a physical end of the run, said as such
             Err(SimError::TippedOver { .. }) => {}
+            // an arm that swings past the model's range (a soft, heavily loaded joint without
+            // damping): the physics when half the step ends the run the same way at the same time
+            Err(SimError::Diverged { t, quantity }) if quantity.contains("beyond") => {
+                let mut finer = s.clone();
+                finer.sim.dt = Some(dt / 2.0);
+                let again = mrarm::sim::run(Model::build(&finer, &presets::read_data).unwrap(), false, &mut |_| {});
+                let same = matches!(&again, Err(SimError::Diverged { t: t2, quantity: q2 })
+                    if *q2 == quantity && (t2 - t).abs() <= 1e-3 * t.max(1.0));
+                prop_assert!(same, "{described}: {quantity} at t = {t} s, at half the step: {again:?}");
+            }
             Err(e) => prop_assert!(false, "{described}: {e}"),
         }
     }
