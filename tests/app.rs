@@ -108,6 +108,26 @@ fn app_starts_draws_the_robot_and_advances_time() {
 }
 
 #[test]
+fn a_frame_shown_for_the_first_time_is_laid_out_once_with_its_metrics() {
+    // egui lays a frame out again when a widget asks for it, as an `egui::Grid` does the first
+    // time it is shown: on the page's first frame that was a second pass of every panel
+    let mut h = harness(&[]);
+    h.ctx.memory_mut(|m| *m = Default::default());
+    h.step();
+    let passes = h.output().platform_output.num_completed_passes;
+    assert_eq!(passes, 1, "passes of the frame");
+    for label in [
+        "rms |dC|",
+        "peak |dC|",
+        "F_zef",
+        "coil power",
+        "last complete run",
+    ] {
+        h.get_by_label(label);
+    }
+}
+
+#[test]
 fn the_current_slider_changes_the_response() {
     // drive over the bump with the current slider at 0 and at full current
     let run = |current: f64| {

@@ -2,6 +2,7 @@
 //! gripper never settled, a note when a change restarted the metrics, and the view options.
 
 use super::runner::LiveSim;
+use super::table::{self, Cell};
 use super::ViewState;
 use crate::sim::metrics::Summary;
 use eframe::egui;
@@ -70,56 +71,56 @@ pub fn ui(ui: &mut egui::Ui, live: &mut LiveSim, view: &mut ViewState) {
                 .color(ui.visuals().warn_fg_color),
         );
     }
-    egui::Grid::new("metrics")
-        .num_columns(3)
-        .striped(true)
-        .show(ui, |ui| {
-            ui.label("");
-            ui.label(egui::RichText::new(since).strong());
-            ui.label(egui::RichText::new("last complete run").strong())
-                .on_hover_text("Metrics of the last run that reached its duration");
-            ui.end_row();
-            let mut row = |k: &str, tip: &str, f: &dyn Fn(&Column) -> String| {
-                ui.label(k).on_hover_text(tip);
-                ui.label(f(&now));
-                ui.label(last.as_ref().map_or("-".into(), f));
-                ui.end_row();
-            };
-            if !live.model().plant.has_arm() {
-                row(
-                    "rms body acc.",
-                    "RMS acceleration of the sprung mass",
-                    &|c| format!("{:.3} m/s²", c.summary.rms_body_acc.unwrap_or(0.0)),
-                );
-            } else {
-                row(
-                    "rms |dC|",
-                    "RMS deviation of the gripper C from its nominal position (hull frame)",
-                    &|c| format!("{:.2} mm", c.summary.rms_d_c * 1e3),
-                );
-                row("peak |dC|", "Largest deviation of C", &|c| {
-                    format!("{:.2} mm", c.summary.peak_d_c * 1e3)
-                });
-                row(
-                    "settling C",
-                    "Last time |dC| left the settling band (sim.settle_band); \"not settled\" \
-                     while |dC| is outside it at the end",
-                    &|c| c.settling.clone(),
-                );
-                row(
-                    "F_zef",
-                    "Effective track load fluctuation, paper eq. 1. With measured base motion \
-                     there is no chassis model and so no track loads: F_zef is not computed.",
-                    &|c| f_zef_text(&c.summary),
-                );
-            }
-            row("damper energy", "Energy absorbed by both dampers", &|c| {
-                format!("{:.2} J", c.summary.energy_1 + c.summary.energy_2)
-            });
-            row("coil power", "Mean electrical power of the coils", &|c| {
-                format!("{:.1} W", c.summary.coil_power)
-            });
+    let mut rows = vec![vec![
+        Cell::new(""),
+        Cell::new(egui::RichText::new(since).strong()),
+        Cell::tip(
+            egui::RichText::new("last complete run").strong(),
+            "Metrics of the last run that reached its duration",
+        ),
+    ]];
+    let mut row = |k: &str, tip: &str, f: &dyn Fn(&Column) -> String| {
+        rows.push(vec![
+            Cell::tip(k, tip),
+            Cell::new(f(&now)),
+            Cell::new(last.as_ref().map_or("-".into(), f)),
+        ]);
+    };
+    if !live.model().plant.has_arm() {
+        row(
+            "rms body acc.",
+            "RMS acceleration of the sprung mass",
+            &|c| format!("{:.3} m/s²", c.summary.rms_body_acc.unwrap_or(0.0)),
+        );
+    } else {
+        row(
+            "rms |dC|",
+            "RMS deviation of the gripper C from its nominal position (hull frame)",
+            &|c| format!("{:.2} mm", c.summary.rms_d_c * 1e3),
+        );
+        row("peak |dC|", "Largest deviation of C", &|c| {
+            format!("{:.2} mm", c.summary.peak_d_c * 1e3)
         });
+        row(
+            "settling C",
+            "Last time |dC| left the settling band (sim.settle_band); \"not settled\" \
+             while |dC| is outside it at the end",
+            &|c| c.settling.clone(),
+        );
+        row(
+            "F_zef",
+            "Effective track load fluctuation, paper eq. 1. With measured base motion \
+             there is no chassis model and so no track loads: F_zef is not computed.",
+            &|c| f_zef_text(&c.summary),
+        );
+    }
+    row("damper energy", "Energy absorbed by both dampers", &|c| {
+        format!("{:.2} J", c.summary.energy_1 + c.summary.energy_2)
+    });
+    row("coil power", "Mean electrical power of the coils", &|c| {
+        format!("{:.1} W", c.summary.coil_power)
+    });
+    table::show(ui, rows);
     if let Some(r) = &live.last_run {
         if r.scenario != live.scenario {
             ui.label(

@@ -41,6 +41,7 @@ pub mod sweep_plot;
 pub mod sweep_threads;
 #[cfg(target_arch = "wasm32")]
 pub mod sweep_workers;
+pub mod table;
 pub mod traces;
 pub mod visuals;
 #[cfg(target_arch = "wasm32")]
