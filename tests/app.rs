@@ -336,6 +336,30 @@ fn a_robot_that_tips_over_stops_the_run_in_the_page_words() {
 }
 
 #[test]
+fn an_arm_that_swings_out_of_range_stops_the_run_in_the_page_words() {
+    // the elbow set past the model's 1 rad at the rate of a swing: the run ends, and the page
+    // names its own controls, not the scenario file's keys or the step
+    let mut h = harness(&[]);
+    h.run_steps(2);
+    let arm = h.state().live.sim.model.layout.arm;
+    let y = &mut h.state_mut().live.sim.state.y;
+    y[arm + 1] = 1.05;
+    y[arm + 3] = 6.0;
+    h.run_steps(3);
+    assert!(h.state().live.stopped.is_some(), "the run did not stop");
+    let text = messages(&h);
+    assert!(
+        text.contains("the arm swings out of range at t = ") && text.contains("B (elbow)"),
+        "{text}"
+    );
+    assert!(text.contains("c2") && text.contains("b2"), "{text}");
+    assert!(
+        !text.contains("arm.c2") && !text.contains("sim.dt") && !text.contains("diverged"),
+        "{text}"
+    );
+}
+
+#[test]
 fn a_message_can_be_dismissed() {
     let mut h = harness(&["nonsense=1"]);
     h.run_steps(2);

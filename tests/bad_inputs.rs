@@ -360,19 +360,68 @@ fn a_state_that_leaves_its_range_is_named_in_the_error() {
     let cases: [(usize, f64, &str); 5] = [
         (lay.wheel + 2, f64::NAN, "(hull heave z is not finite)"),
         (lay.hull_rate, f64::INFINITY, "is not finite"),
-        (lay.arm, 1.2, "q1 beyond 1 rad"),
-        (lay.arm + 1, -1.2, "q2 beyond 1 rad"),
+        (lay.arm, 1.2, "q1 beyond 1 rad at "),
+        // the elbow thrown this fast throws the shoulder out of range in the same step
+        (lay.arm + 1, -1.2, " beyond 1 rad at "),
         (lay.hull + 1, 0.6, "theta beyond 0.5 rad"),
     ];
+    // the arm's cases on a hull that the arm does not move, so that the joint is the first
+    // reason the step finds
+    let one_way = ["sim.coupling=one-way".to_string()];
+    let s1 = Scenario::from_toml_with_overrides(p.text, "default", &one_way).unwrap();
+    let model_one_way = Model::build(&s1, &presets::read_data).unwrap();
     for (slot, value, expected) in cases {
-        let mut sim = mrarm::sim::Simulation::new(model.clone());
+        let arm = slot == lay.arm || slot == lay.arm + 1;
+        let m = if arm { &model_one_way } else { &model };
+        let mut sim = mrarm::sim::Simulation::new(m.clone());
         sim.state.y[slot] = value;
+        // past the limit at a rate no falling robot or swinging arm reaches: an integration
+        // blowing up
         if slot == lay.hull + 1 {
-            // pitched past the limit at a rate no falling robot reaches: an integration blowing up
             sim.state.y[lay.hull_rate + 1] = 50.0;
+        } else if arm {
+            sim.state.y[slot + 2] = 2000.0 * value.signum();
         }
         let e = sim.advance(0.01, &mut |_| {}).unwrap_err();
         assert!(matches!(e, SimError::Diverged { .. }), "{expected}: {e}");
         assert_names(&e.to_string(), &[expected]);
+    }
+}
+
+#[test]
+fn an_arm_that_swings_out_of_range_ends_with_its_own_error() {
+    // a joint past the small-oscillation model's 1 rad at the rate of a swinging arm is the
+    // physics leaving the model, said as such with the keys that keep it in range
+    let p = presets::find("default").unwrap();
+    let s = Scenario::from_toml_with_overrides(p.text, "default", &[]).unwrap();
+    let model = Model::build(&s, &presets::read_data).unwrap();
+    let lay = model.layout;
+    for (joint, keys) in [(1, ["arm.c1", "arm.b1"]), (2, ["arm.c2", "arm.b2"])] {
+        let mut sim = mrarm::sim::Simulation::new(model.clone());
+        let slot = lay.arm + joint - 1;
+        sim.state.y[slot] = 1.05;
+        sim.state.y[slot + 2] = 6.0;
+        let e = sim.advance(0.01, &mut |_| {}).unwrap_err();
+        let SimError::ArmOutOfRange {
+            t,
+            joint: j,
+            deviation,
+            limit,
+        } = e
+        else {
+            panic!("joint {joint}: not an arm out of range: {e}");
+        };
+        assert_eq!(j, joint);
+        assert!(
+            deviation > limit && limit == 1.0,
+            "{deviation} rad, limit {limit}"
+        );
+        assert!(t < 0.01, "ended at t = {t} s");
+        let text = e.to_string();
+        assert_names(
+            &text,
+            &[&format!("joint q{joint}"), keys[0], keys[1], "arm.payload"],
+        );
+        assert!(!text.contains("sim.dt"), "no numerical advice: {text}");
     }
 }

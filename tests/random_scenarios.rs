@@ -58,13 +58,13 @@ proptest! {
             Err(SimError::TippedOver { .. }) => {}
             // an arm that swings past the model's range (a soft, heavily loaded joint without
             // damping): the physics when half the step ends the run the same way at the same time
-            Err(SimError::Diverged { t, quantity }) if quantity.contains("beyond") => {
+            Err(SimError::ArmOutOfRange { t, joint, .. }) => {
                 let mut finer = s.clone();
                 finer.sim.dt = Some(dt / 2.0);
                 let again = mrarm::sim::run(Model::build(&finer, &presets::read_data).unwrap(), false, &mut |_| {});
-                let same = matches!(&again, Err(SimError::Diverged { t: t2, quantity: q2 })
-                    if *q2 == quantity && (t2 - t).abs() <= 1e-3 * t.max(1.0));
-                prop_assert!(same, "{described}: {quantity} at t = {t} s, at half the step: {again:?}");
+                let same = matches!(&again, Err(SimError::ArmOutOfRange { t: t2, joint: j2, .. })
+                    if *j2 == joint && (t2 - t).abs() <= 1e-3 * t.max(1.0));
+                prop_assert!(same, "{described}: joint q{joint} out of range at t = {t} s, at half the step: {again:?}");
             }
             Err(e) => prop_assert!(false, "{described}: {e}"),
         }

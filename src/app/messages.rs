@@ -3,6 +3,7 @@
 //! its length?). Shown in a wrapped panel above the scene; each one can be dismissed.
 
 use super::params;
+use crate::sim::scenario::registry::key;
 use crate::sim::{Scenario, SimError};
 use eframe::egui;
 
@@ -228,6 +229,25 @@ pub fn describe(e: &SimError) -> String {
             params::name_of(crate::sim::scenario::registry::key::TERRAIN_HEIGHT),
             params::name_of(crate::sim::scenario::registry::key::CHASSIS_SPEED)
         ),
+        SimError::ArmOutOfRange { t, joint, limit, .. } => {
+            let name = |k: &str| params::name_of(k);
+            let (c, b) = if *joint == 1 {
+                (key::ARM_C1, key::ARM_B1)
+            } else {
+                (key::ARM_C2, key::ARM_B2)
+            };
+            format!(
+                "the arm swings out of range at t = {t:.2} s: joint {} deviated more than {limit} \
+                 rad, more than the model covers; raise {} or {}, raise the damper current, or \
+                 lower {}, {} or {}",
+                if *joint == 1 { "A (shoulder)" } else { "B (elbow)" },
+                name(c),
+                name(b),
+                name(key::ARM_M_B),
+                name(key::ARM_M_C),
+                name(key::ARM_PAYLOAD)
+            )
+        }
         other => other.to_string(),
     }
 }

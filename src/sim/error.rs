@@ -67,6 +67,21 @@ pub enum SimError {
         /// The limit [rad].
         limit: f64,
     },
+    /// A joint of the arm left the small-oscillation model's range (`MAX_JOINT_DEVIATION` of the
+    /// run module) at the rate of a swinging arm: a soft or heavily loaded joint without enough
+    /// damping swings wider than the model covers (a physical end of the run, not a numerical
+    /// one; an integration blowing up passes the range faster, `MAX_SWING_PER_STEP`, and is
+    /// [`SimError::Diverged`]).
+    ArmOutOfRange {
+        /// Simulated time [s] at which the joint passed the range.
+        t: f64,
+        /// The joint, 1 (A, the shoulder) or 2 (B, the elbow).
+        joint: usize,
+        /// Its deviation then [rad].
+        deviation: f64,
+        /// The range [rad].
+        limit: f64,
+    },
     /// Writing an output failed.
     Io {
         /// The file.
@@ -121,8 +136,29 @@ impl fmt::Display for SimError {
                  (arm.m_b, arm.m_c, arm.payload) or stiffen the suspension",
                 limit.to_degrees()
             ),
+            SimError::ArmOutOfRange {
+                t, joint, limit, ..
+            } => write!(
+                f,
+                "the arm swings out of the model's range at t = {t:.3} s: joint q{joint} ({}) \
+                 deviated more than {limit} rad from its nominal angle, beyond what the \
+                 small-oscillation model covers; stiffen or damp that joint ({}, {}, the damper \
+                 current) or lighten the arm (arm.m_b, arm.m_c, arm.payload)",
+                joint_name(*joint),
+                if *joint == 1 { "arm.c1" } else { "arm.c2" },
+                if *joint == 1 { "arm.b1" } else { "arm.b2" },
+            ),
             SimError::Io { file, message } => write!(f, "{file}: {message}"),
         }
+    }
+}
+
+/// The arm's joint `k` (1 or 2) as the model card names it.
+fn joint_name(k: usize) -> &'static str {
+    if k == 1 {
+        "A, the shoulder"
+    } else {
+        "B, the elbow"
     }
 }
 

@@ -20,8 +20,17 @@ use crate::sim::rhs::{rhs, Probe};
 use crate::sim::scenario::registry::key;
 use crate::sim::state::State;
 
-/// Joint deviation beyond which the small-oscillation arm model is declared diverged [rad].
+/// Joint deviation [rad] beyond which the small-oscillation arm model no longer holds: a run
+/// ends there ([`SimError::ArmOutOfRange`], or [`SimError::Diverged`] above
+/// [`MAX_SWING_PER_STEP`]).
 pub const MAX_JOINT_DEVIATION: f64 = 1.0;
+
+/// Largest swing per step [rad] (the joint's rate at [`MAX_JOINT_DEVIATION`] times the model's
+/// step) of an arm that swings out of range; more is an integration blowing up
+/// ([`SimError::Diverged`]). A mode the step resolves (`omega dt <= 0.8` at the automatic step)
+/// passes the range at about `omega dt <= 0.8` rad per step; an oscillation that RK4 cannot hold
+/// grows at `omega dt >= 2.8`.
+pub const MAX_SWING_PER_STEP: f64 = 1.5;
 
 /// Largest hull pitch [rad] (about 29 degrees) before a run ends: five times the pitch of the
 /// sliders' highest step at its worst speed (0.14 rad), where a robot whose pitch has no restoring
@@ -414,8 +423,10 @@ pub fn sensors_of(s: &Sample) -> Sensors {
     }
 }
 
-/// Fails with [`SimError::Diverged`] when the state is not finite or the arm left its range, or
-/// with [`SimError::TippedOver`] when the hull pitched past [`MAX_PITCH`].
+/// Fails with [`SimError::Diverged`] when the state is not finite, with
+/// [`SimError::ArmOutOfRange`] when a joint left its range (or `Diverged`, if at the rate of an
+/// integration blowing up), and with [`SimError::TippedOver`] when the hull pitched past
+/// [`MAX_PITCH`] (or `Diverged`, likewise).
 fn check_state(model: &Model, state: &State) -> SimResult<()> {
     let lay = &model.layout;
     // every step passes here: one pass without early exits, the reasons only on failure
@@ -466,9 +477,23 @@ fn state_error(model: &Model, state: &State, finite: bool, upright: bool) -> Sim
     }
     // the first joint beyond its range
     let k = usize::from(state.y[lay.arm].abs() <= MAX_JOINT_DEVIATION);
-    SimError::Diverged {
-        t: state.t,
-        quantity: format!("q{} beyond {MAX_JOINT_DEVIATION} rad", k + 1),
+    let rate = state.y[lay.arm + 2 + k];
+    if rate.abs() * model.dt <= MAX_SWING_PER_STEP {
+        SimError::ArmOutOfRange {
+            t: state.t,
+            joint: k + 1,
+            deviation: state.y[lay.arm + k],
+            limit: MAX_JOINT_DEVIATION,
+        }
+    } else {
+        SimError::Diverged {
+            t: state.t,
+            quantity: format!(
+                "q{} beyond {MAX_JOINT_DEVIATION} rad at {:.0} rad/s",
+                k + 1,
+                rate.abs()
+            ),
+        }
     }
 }
 
