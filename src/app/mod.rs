@@ -272,8 +272,11 @@ impl eframe::App for MrArmApp {
         // within its share of it
         let dt = ui.input(|i| i.stable_dt) as f64;
         let clock = web_time::Instant::now();
-        if self.sweep.running() {
-            // the run waits while a sweep runs: the sweep has the computer's cores
+        if self.sweep.running() || self.frames == 0 {
+            // the run waits while a sweep runs: the sweep has the computer's cores. It starts
+            // with the second frame: the first shows the robot at rest, and the page's first
+            // frame does not wait for the browser to compile the core's step (docs/app.md,
+            // "Frame and first frame")
             self.live.last_advance = 0.0;
         } else {
             self.live.frame(dt, &mut || clock.elapsed().as_secs_f64());

@@ -5,6 +5,13 @@
 //! GPU that is nothing; in a software renderer (SwiftShader, llvmpipe: a browser without GPU
 //! acceleration) it was 40 % of the frame (docs/app.md, "Frame and first frame"). So the panels
 //! are transparent and the clear colour is their colour: the same picture.
+//!
+//! Text is drawn unhinted. The app's font subsets carry no hinting instructions, so egui's
+//! hinting runs skrifa's autohinter, which sets itself up again each time the size of the glyphs
+//! it draws changes: on the page's first frame that doubled the cost of drawing the glyphs into
+//! the atlas (about 30 ms of the first frame on the WebGL2 path; docs/app.md, "Frame and first
+//! frame"). Unhinted text, as egui drew it before 0.33, differs from hinted text by a faint
+//! softening of some stems at 100 %.
 
 use eframe::egui::{self, Color32};
 
@@ -18,7 +25,7 @@ pub fn install(ctx: &egui::Context) {
     }
 }
 
-/// egui's dark visuals with transparent panels (see the module's note).
+/// egui's dark visuals with transparent panels and unhinted text (see the module's note).
 pub fn visuals() -> egui::Visuals {
     let mut v = egui::Visuals::dark();
     debug_assert_eq!(
@@ -26,6 +33,7 @@ pub fn visuals() -> egui::Visuals {
         "the clear paints egui's own panel colour"
     );
     v.panel_fill = Color32::TRANSPARENT;
+    v.text_options.font_hinting = false;
     v
 }
 
@@ -42,6 +50,7 @@ mod tests {
     fn the_clear_paints_the_panels_colour() {
         assert_eq!(egui::Visuals::dark().panel_fill, PANEL);
         assert_eq!(visuals().panel_fill, Color32::TRANSPARENT);
+        assert!(!visuals().text_options.font_hinting, "unhinted text");
         let [r, g, b, a] = clear_color();
         assert_eq!(a, 1.0, "an opaque clear: nothing of the page shows through");
         assert!((r - 27.0 / 255.0).abs() < 1e-6 && r == g && g == b);
