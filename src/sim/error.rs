@@ -1,5 +1,6 @@
 //! Errors of the core: every bad input becomes one of these values, never a panic.
 
+use crate::sim::scenario::registry::key;
 use std::fmt;
 
 /// Everything that can go wrong while reading a scenario or running it.
@@ -145,8 +146,8 @@ impl fmt::Display for SimError {
                  small-oscillation model covers; stiffen or damp that joint ({}, {}, the damper \
                  current) or lighten the arm (arm.m_b, arm.m_c, arm.payload)",
                 joint_name(*joint),
-                if *joint == 1 { "arm.c1" } else { "arm.c2" },
-                if *joint == 1 { "arm.b1" } else { "arm.b2" },
+                if *joint == 1 { key::ARM_C1 } else { key::ARM_C2 },
+                if *joint == 1 { key::ARM_B1 } else { key::ARM_B2 },
             ),
             SimError::Io { file, message } => write!(f, "{file}: {message}"),
         }
