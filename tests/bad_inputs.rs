@@ -407,11 +407,13 @@ fn an_arm_that_swings_out_of_range_ends_with_its_own_error() {
             joint: j,
             deviation,
             limit,
+            keys: named,
         } = e
         else {
             panic!("joint {joint}: not an arm out of range: {e}");
         };
         assert_eq!(j, joint);
+        assert_eq!(named, keys);
         assert!(
             deviation > limit && limit == 1.0,
             "{deviation} rad, limit {limit}"

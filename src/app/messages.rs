@@ -229,13 +229,14 @@ pub fn describe(e: &SimError) -> String {
             params::name_of(crate::sim::scenario::registry::key::TERRAIN_HEIGHT),
             params::name_of(crate::sim::scenario::registry::key::CHASSIS_SPEED)
         ),
-        SimError::ArmOutOfRange { t, joint, limit, .. } => {
+        SimError::ArmOutOfRange {
+            t,
+            joint,
+            limit,
+            keys: [c, b],
+            ..
+        } => {
             let name = |k: &str| params::name_of(k);
-            let (c, b) = if *joint == 1 {
-                (key::ARM_C1, key::ARM_B1)
-            } else {
-                (key::ARM_C2, key::ARM_B2)
-            };
             format!(
                 "the arm swings out of range at t = {t:.2} s: joint {} deviated more than {limit} \
                  rad, more than the model covers; raise {} or {}, raise the damper current, or \

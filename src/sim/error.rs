@@ -1,6 +1,5 @@
 //! Errors of the core: every bad input becomes one of these values, never a panic.
 
-use crate::sim::scenario::registry::key;
 use std::fmt;
 
 /// Everything that can go wrong while reading a scenario or running it.
@@ -82,6 +81,8 @@ pub enum SimError {
         deviation: f64,
         /// The range [rad].
         limit: f64,
+        /// The keys of the joint's stiffness and viscous resistance (`arm.c1`, `arm.b1` at A).
+        keys: [&'static str; 2],
     },
     /// Writing an output failed.
     Io {
@@ -138,7 +139,11 @@ impl fmt::Display for SimError {
                 limit.to_degrees()
             ),
             SimError::ArmOutOfRange {
-                t, joint, limit, ..
+                t,
+                joint,
+                limit,
+                keys,
+                ..
             } => write!(
                 f,
                 "the arm swings out of the model's range at t = {t:.3} s: joint q{joint} ({}) \
@@ -146,8 +151,8 @@ impl fmt::Display for SimError {
                  small-oscillation model covers; stiffen or damp that joint ({}, {}, the damper \
                  current) or lighten the arm (arm.m_b, arm.m_c, arm.payload)",
                 joint_name(*joint),
-                if *joint == 1 { key::ARM_C1 } else { key::ARM_C2 },
-                if *joint == 1 { key::ARM_B1 } else { key::ARM_B2 },
+                keys[0],
+                keys[1],
             ),
             SimError::Io { file, message } => write!(f, "{file}: {message}"),
         }

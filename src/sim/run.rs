@@ -484,6 +484,11 @@ fn state_error(model: &Model, state: &State, finite: bool, upright: bool) -> Sim
             joint: k + 1,
             deviation: state.y[lay.arm + k],
             limit: MAX_JOINT_DEVIATION,
+            keys: if k == 0 {
+                [key::ARM_C1, key::ARM_B1]
+            } else {
+                [key::ARM_C2, key::ARM_B2]
+            },
         }
     } else {
         SimError::Diverged {
