@@ -1,5 +1,8 @@
 //! Bad input is an error that names the culprit, never a panic (STYLE.md point 5).
 
+mod common;
+
+use common::preset_model;
 use mrarm::presets;
 use mrarm::sim::{Model, Scenario, SimError};
 
@@ -353,9 +356,7 @@ fn a_very_deep_key_is_refused_without_overflowing() {
 fn a_state_that_leaves_its_range_is_named_in_the_error() {
     // the driver checks every step's state in one pass and names the first reason it finds (a
     // NaN set by hand has reached every slot after one step: the first slot is named)
-    let p = presets::find("default").unwrap();
-    let s = Scenario::from_toml_with_overrides(p.text, "default", &[]).unwrap();
-    let model = Model::build(&s, &presets::read_data).unwrap();
+    let model = preset_model("default", &[]);
     let lay = model.layout;
     let cases: [(usize, f64, &str); 5] = [
         (lay.wheel + 2, f64::NAN, "(hull heave z is not finite)"),
@@ -367,9 +368,7 @@ fn a_state_that_leaves_its_range_is_named_in_the_error() {
     ];
     // the arm's cases on a hull that the arm does not move, so that the joint is the first
     // reason the step finds
-    let one_way = ["sim.coupling=one-way".to_string()];
-    let s1 = Scenario::from_toml_with_overrides(p.text, "default", &one_way).unwrap();
-    let model_one_way = Model::build(&s1, &presets::read_data).unwrap();
+    let model_one_way = preset_model("default", &["sim.coupling=one-way"]);
     for (slot, value, expected) in cases {
         let arm = slot == lay.arm || slot == lay.arm + 1;
         let m = if arm { &model_one_way } else { &model };
@@ -392,9 +391,7 @@ fn a_state_that_leaves_its_range_is_named_in_the_error() {
 fn an_arm_that_swings_out_of_range_ends_with_its_own_error() {
     // a joint past the small-oscillation model's 1 rad at the rate of a swinging arm is the
     // physics leaving the model, said as such with the keys that keep it in range
-    let p = presets::find("default").unwrap();
-    let s = Scenario::from_toml_with_overrides(p.text, "default", &[]).unwrap();
-    let model = Model::build(&s, &presets::read_data).unwrap();
+    let model = preset_model("default", &[]);
     let lay = model.layout;
     for (joint, keys) in [(1, ["arm.c1", "arm.b1"]), (2, ["arm.c2", "arm.b2"])] {
         let mut sim = mrarm::sim::Simulation::new(model.clone());

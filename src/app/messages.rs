@@ -226,8 +226,8 @@ pub fn describe(e: &SimError) -> String {
             "the robot tips over at t = {t:.2} s: its hull pitched past {:.0} degrees, more than the \
              model covers; lower the {}, the {} or the arm's masses",
             limit.to_degrees(),
-            params::name_of(crate::sim::scenario::registry::key::TERRAIN_HEIGHT),
-            params::name_of(crate::sim::scenario::registry::key::CHASSIS_SPEED)
+            params::name_of(key::TERRAIN_HEIGHT),
+            params::name_of(key::CHASSIS_SPEED)
         ),
         SimError::ArmOutOfRange {
             t,
@@ -236,7 +236,7 @@ pub fn describe(e: &SimError) -> String {
             keys: [c, b],
             ..
         } => {
-            let name = |k: &str| params::name_of(k);
+            let name = params::name_of;
             format!(
                 "the arm swings out of range at t = {t:.2} s: joint {} deviated more than {limit} \
                  rad, more than the model covers; raise {} or {}, raise the damper current, or \

@@ -79,7 +79,7 @@ pub fn ui(ui: &mut egui::Ui, live: &mut LiveSim, view: &mut ViewState) {
             "Metrics of the last run that reached its duration",
         ),
     ]];
-    let mut row = |k: &str, tip: &str, f: &dyn Fn(&Column) -> String| {
+    let mut row = |k: &str, tip: &'static str, f: &dyn Fn(&Column) -> String| {
         rows.push(vec![
             Cell::tip(k, tip),
             Cell::new(f(&now)),

@@ -9,16 +9,16 @@
 use eframe::egui::{self, Align, Layout, TextStyle, TextWrapMode};
 
 /// One cell: its text and what hovering it tells, if anything.
-pub struct Cell {
+pub struct Cell<'a> {
     /// The text, as it is drawn.
     pub text: egui::WidgetText,
     /// The tooltip.
-    pub tip: Option<String>,
+    pub tip: Option<&'a str>,
 }
 
-impl Cell {
+impl<'a> Cell<'a> {
     /// A cell without a tooltip.
-    pub fn new(text: impl Into<egui::WidgetText>) -> Cell {
+    pub fn new(text: impl Into<egui::WidgetText>) -> Cell<'a> {
         Cell {
             text: text.into(),
             tip: None,
@@ -26,10 +26,10 @@ impl Cell {
     }
 
     /// A cell that tells `tip` when hovered.
-    pub fn tip(text: impl Into<egui::WidgetText>, tip: &str) -> Cell {
+    pub fn tip(text: impl Into<egui::WidgetText>, tip: &'a str) -> Cell<'a> {
         Cell {
             text: text.into(),
-            tip: Some(tip.to_string()),
+            tip: Some(tip),
         }
     }
 }
@@ -48,7 +48,7 @@ pub fn column_widths(rows: &[Vec<f32>]) -> Vec<f32> {
 
 /// Draws `rows` as a table, every other row on the faint background (as a striped `egui::Grid`),
 /// the cells' text unwrapped and aligned left, the rows at least the interactive height.
-pub fn show(ui: &mut egui::Ui, rows: Vec<Vec<Cell>>) {
+pub fn show(ui: &mut egui::Ui, rows: Vec<Vec<Cell<'_>>>) {
     let spacing = ui.spacing().item_spacing;
     let min_height = ui.spacing().interact_size.y;
     let laid: Vec<Vec<_>> = rows
