@@ -9,11 +9,11 @@
 mod support;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use mrarm::sim::exponential::Linearisation;
-use mrarm::sim::integrator::{rk4_step, Scratch};
-use mrarm::sim::rhs::Probe;
-use mrarm::sim::state::MAX_STATES;
-use mrarm::sim::{run, Model};
+use mrarm_core::plant::Probe;
+use mrarm_core::run::exponential::Linearisation;
+use mrarm_core::run::integrator::{rk4_step, Scratch};
+use mrarm_core::state::MAX_STATES;
+use mrarm_core::{run, Model};
 use std::hint::black_box;
 use support::{busy_state, evaluate, held_state};
 

@@ -6,8 +6,8 @@
 mod support;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use mrarm::presets;
-use mrarm::sim::sweep::run_point;
+use mrarm_core::analysis::sweep::run_point;
+use mrarm_core::presets;
 use rayon::prelude::*;
 
 fn bench(c: &mut Criterion) {
@@ -24,11 +24,11 @@ fn bench(c: &mut Criterion) {
     });
     #[cfg(feature = "app")]
     g.bench_function("app view's threads", |b| {
-        use mrarm::app::sweep::JobSpec;
-        use mrarm::app::sweep_threads::SweepJob;
+        use mrarm_app::views::sweep::JobSpec;
+        use mrarm_app::views::sweep_threads::SweepJob;
         let overrides: Vec<Vec<String>> = points
             .iter()
-            .map(|p| mrarm::sim::sweep::point_overrides(p))
+            .map(|p| mrarm_core::analysis::sweep::point_overrides(p))
             .collect();
         b.iter(|| {
             let mut job = SweepJob::start(JobSpec {

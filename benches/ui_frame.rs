@@ -6,7 +6,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use eframe::egui;
 use egui_kittest::Harness;
-use mrarm::app::MrArmApp;
+use mrarm_app::MrArmApp;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

@@ -12,9 +12,9 @@
 #[path = "../benches/support/mod.rs"]
 mod support;
 
-use mrarm::sim::rhs::Probe;
-use mrarm::sim::run;
-use mrarm::sim::state::MAX_STATES;
+use mrarm_core::plant::Probe;
+use mrarm_core::run;
+use mrarm_core::state::MAX_STATES;
 use std::time::Instant;
 use support::{busy_state, default_model, evaluate};
 

@@ -7,9 +7,9 @@
 #[path = "../benches/support/mod.rs"]
 mod support;
 
-use mrarm::presets;
-use mrarm::sim::sweep::run_point;
-use mrarm::sim::Scenario;
+use mrarm_core::analysis::sweep::run_point;
+use mrarm_core::presets;
+use mrarm_core::Scenario;
 use rayon::prelude::*;
 use std::time::Instant;
 

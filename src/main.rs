@@ -17,12 +17,12 @@ fn main() {
         }
         default_hook(info);
     }));
-    let cli = mrarm::cli::Cli::parse();
+    let cli = mrarm_cli::Cli::parse();
     #[cfg(feature = "app")]
     if cli.command.is_none() {
         std::process::exit(run_desktop());
     }
-    std::process::exit(mrarm::cli::main_with(cli));
+    std::process::exit(mrarm_cli::main_with(cli));
 }
 
 /// Opens the desktop app; returns the exit code.
@@ -38,8 +38,8 @@ fn run_desktop() -> i32 {
         "mrarm",
         options,
         Box::new(|cc| {
-            let mut app = mrarm::app::MrArmApp::new(cc, &[]);
-            app.persist_file = mrarm::app::persist::native_path();
+            let mut app = mrarm_app::MrArmApp::new(cc, &[]);
+            app.persist_file = mrarm_app::platform::persist::native_path();
             if let Some(json) = app
                 .persist_file
                 .as_ref()
@@ -61,21 +61,21 @@ fn run_desktop() -> i32 {
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
-    mrarm::app::web::start();
+    mrarm_app::platform::web::start();
 }
 
 /// Test hook (browser): the app's state as JSON: time, dC, metrics, parameters, widget rectangles.
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn mrarm_state() -> String {
-    mrarm::app::web::state_json()
+    mrarm_app::platform::web::state_json()
 }
 
 /// Test hook (browser): sets a scenario key to a value in TOML syntax (see `mrarm keys`).
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn mrarm_set(key: &str, value: &str) {
-    mrarm::app::web::set(key, value)
+    mrarm_app::platform::web::set(key, value)
 }
 
 /// Test hook (browser): runs `seconds` of simulated time at the next frame, as the fastest
@@ -83,12 +83,12 @@ pub fn mrarm_set(key: &str, value: &str) {
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn mrarm_advance(seconds: f64) {
-    mrarm::app::web::advance(seconds)
+    mrarm_app::platform::web::advance(seconds)
 }
 
 /// The panic message, if the app panicked (the page polls it to show a readable message).
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn mrarm_panic() -> Option<String> {
-    mrarm::app::web::panic_message()
+    mrarm_app::platform::web::panic_message()
 }

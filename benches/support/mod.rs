@@ -6,11 +6,11 @@
 // each bench and example takes what it needs of these
 #![allow(dead_code)]
 
-use mrarm::presets;
-use mrarm::sim::plant::RoadMemo;
-use mrarm::sim::rhs::{rhs, Probe};
-use mrarm::sim::state::{State, MAX_STATES};
-use mrarm::sim::{Model, Scenario, Simulation};
+use mrarm_core::plant::RoadMemo;
+use mrarm_core::plant::{rhs, Probe};
+use mrarm_core::presets;
+use mrarm_core::state::{State, MAX_STATES};
+use mrarm_core::{Model, Scenario, Simulation};
 use std::hint::black_box;
 
 /// The default preset with `KEY=VALUE` overrides, built; the error's message otherwise.
@@ -30,7 +30,7 @@ pub fn busy_state(m: &Model) -> Result<State, String> {
 }
 
 /// The state 6 s in, while the default preset's arm swings on its held dampers' pre-yield
-/// springs (the exponential step's, [`mrarm::sim::exponential`]).
+/// springs (the exponential step's, [`mrarm_core::run::exponential`]).
 pub fn held_state(m: &Model) -> Result<State, String> {
     let mut sim = Simulation::new(m.clone());
     sim.advance(6.0, &mut |_| {}).map_err(|e| e.to_string())?;
@@ -56,7 +56,7 @@ pub fn evaluate(m: &Model, state: &State, dy: &mut [f64; MAX_STATES], p: &mut Pr
 /// The sweeps' benchmark: the default preset cut to 5 s and its 20 x 20 grid of
 /// `terrain.height` x `control.current1`, each point as the sweep runs it.
 pub fn sweep_grid() -> (Scenario, Vec<Vec<(String, f64)>>) {
-    use mrarm::sim::sweep::{grid, Axis};
+    use mrarm_core::analysis::sweep::{grid, Axis};
     let text = presets::find("default").expect("the default preset").text;
     let base = Scenario::from_toml_with_overrides(text, "default", &["sim.duration=5".to_string()])
         .expect("the default preset for 5 s");

@@ -3,19 +3,19 @@
 //! plain values (JSON text, lists, little-endian f64 bytes) that the Python package `mrarm`
 //! turns into dicts and numpy arrays.
 
-use mrarm::cli::files::{load_scenario, Origin};
-use mrarm::sim::damper::Damper;
-use mrarm::sim::error::{SimError, SimResult};
-use mrarm::sim::frf::{linear_frf, log_frequencies, nonlinear_frf, Input};
-use mrarm::sim::identify::{identify as identify_signal, joint_a_equivalent};
-use mrarm::sim::linear::scenario_equivalent_damping;
-use mrarm::sim::linear::{linear_model, linearize, modes as linear_modes};
-use mrarm::sim::outputs::Sample;
-use mrarm::sim::scenario::validate::validate_damper;
-use mrarm::sim::scenario::{model_name, DamperConfig, DamperModel};
-use mrarm::sim::stroke::{checked_stroke_test, rig_current, StrokePoint, StrokeTest};
-use mrarm::sim::sweep::{metric, run_overrides, run_points as core_run_points};
-use mrarm::sim::{Model, Scenario};
+use mrarm_cli::files::{load_scenario, Origin};
+use mrarm_core::analysis::frf::{linear_frf, log_frequencies, nonlinear_frf, Input};
+use mrarm_core::analysis::identify::{identify as identify_signal, joint_a_equivalent};
+use mrarm_core::analysis::linear::scenario_equivalent_damping;
+use mrarm_core::analysis::linear::{linear_model, linearize, modes as linear_modes};
+use mrarm_core::analysis::stroke::{checked_stroke_test, rig_current, StrokePoint, StrokeTest};
+use mrarm_core::analysis::sweep::{metric, run_overrides, run_points as core_run_points};
+use mrarm_core::damper::Damper;
+use mrarm_core::error::{SimError, SimResult};
+use mrarm_core::plant::Sample;
+use mrarm_core::scenario::validate::validate_damper;
+use mrarm_core::scenario::{model_name, DamperConfig, DamperModel};
+use mrarm_core::{Model, Scenario};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -146,7 +146,7 @@ fn simulate<'py>(
             let model = Model::build(&s, &|p| origin.read(p))?;
             let names = Sample::columns_of(&model);
             let table = model.plant.columns(&model);
-            let result = mrarm::sim::run(model, true, &mut |_| {})?;
+            let result = mrarm_core::run(model, true, &mut |_| {})?;
             let mut columns = vec![Vec::with_capacity(result.samples.len()); names.len()];
             for sample in &result.samples {
                 for (c, v) in columns.iter_mut().zip(sample.values_of(&table)) {
@@ -402,18 +402,18 @@ fn identify(
 /// Every scenario key of the parameter registry as a JSON array (as `mrarm keys --json`).
 #[pyfunction]
 fn keys() -> String {
-    mrarm::sim::scenario::registry::to_json().to_string()
+    mrarm_core::scenario::registry::to_json().to_string()
 }
 
 /// The presets: `(name, one-line description)`.
 #[pyfunction]
 fn presets() -> Vec<(String, String)> {
-    mrarm::presets::PRESETS
+    mrarm_core::presets::PRESETS
         .iter()
         .map(|p| {
             (
                 p.name.to_string(),
-                mrarm::presets::description(p).to_string(),
+                mrarm_core::presets::description(p).to_string(),
             )
         })
         .collect()

@@ -3,8 +3,8 @@
 //! `cargo bench --bench realtime` does natively. The clock stays outside (the core has none):
 //! the native binary times it with `std::time::Instant`, Node with `performance.now()`.
 
-use mrarm::presets;
-use mrarm::sim::{run, Model, Scenario};
+use mrarm_core::presets;
+use mrarm_core::{run, Model, Scenario};
 use wasm_bindgen::prelude::*;
 
 /// The default preset, built once.

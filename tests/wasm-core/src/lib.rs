@@ -3,8 +3,8 @@
 //! what `mrarm simulate --out run.csv --summary run.json` writes, so that `compare.mjs` can
 //! compare the two byte for byte.
 
-use mrarm::sim::plant::Sample;
-use mrarm::sim::{run::run_streaming, Model, Scenario, SimError};
+use mrarm_core::plant::Sample;
+use mrarm_core::{run::run_streaming, Model, Scenario, SimError};
 use wasm_bindgen::prelude::*;
 
 /// Runs `toml`; `names[i]` is a data file as the scenario names it and `texts[i]` its text.

@@ -1,0 +1,357 @@
+//! The sweep's result: a line plot of the metric against one key (egui_plot), or a heatmap of it
+//! over two keys (drawn with egui's painter) with a colour scale and its legend. Hovering shows
+//! a point's keys and value; a click picks the point, which the view loads as the setup.
+
+use eframe::egui::{self, Color32, Pos2, Rect, Sense, Stroke, Vec2};
+use egui_plot::{Line, MarkerShape, Plot, PlotPoints, Points};
+use mrarm_core::analysis::sweep::table::SweepTable;
+
+/// How the metric is shown: its name, unit on screen and the factor from SI.
+#[derive(Clone, Debug)]
+pub struct Shown {
+    /// The metric's summary name.
+    pub name: String,
+    /// Shown value = SI value times this.
+    pub scale: f64,
+    /// Unit on screen.
+    pub unit: &'static str,
+}
+
+/// What the user did with the plot this frame.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Picked {
+    /// The point under the pointer.
+    pub hovered: Option<usize>,
+    /// The point clicked.
+    pub clicked: Option<usize>,
+    /// Where the heatmap's cells lie on screen (two keys only).
+    pub cells: Option<Rect>,
+}
+
+/// Viridis, in five stops (perceptually even, readable by the colour-blind).
+const STOPS: [[f32; 3]; 5] = [
+    [68.0, 1.0, 84.0],
+    [59.0, 82.0, 139.0],
+    [33.0, 145.0, 140.0],
+    [94.0, 201.0, 98.0],
+    [253.0, 231.0, 37.0],
+];
+
+/// The colour of `t` in [0, 1] on the scale.
+pub fn colour(t: f64) -> Color32 {
+    let t = (t.clamp(0.0, 1.0) * (STOPS.len() - 1) as f64) as f32;
+    let i = (t.floor() as usize).min(STOPS.len() - 2);
+    let f = t - i as f32;
+    let c = |k: usize| (STOPS[i][k] * (1.0 - f) + STOPS[i + 1][k] * f).round() as u8;
+    Color32::from_rgb(c(0), c(1), c(2))
+}
+
+/// Colour of a point that has not run yet, and of one that failed.
+pub const NOT_RUN: Color32 = Color32::from_rgb(45, 45, 48);
+/// Colour of a failed point.
+pub const FAILED: Color32 = Color32::from_rgb(150, 40, 40);
+
+/// A number in four significant figures, without trailing noise.
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let mag = v.abs().log10().floor() as i32;
+    if !(-3..5).contains(&mag) {
+        return format!("{v:.3e}");
+    }
+    let decimals = (3 - mag).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// The text for point `i`: its keys and its value (or its error).
+pub fn point_text(t: &SweepTable, i: usize, m: &Shown, units: &[&str]) -> String {
+    let mut s: Vec<String> = t.points[i]
+        .iter()
+        .zip(units)
+        .map(|((k, v), u)| format!("{k} = {} {u}", num(*v)))
+        .collect();
+    s.push(match (t.value(i, 0), t.error(i)) {
+        (Some(v), _) => format!("{} = {} {}", m.name, num(v * m.scale), m.unit),
+        (None, Some(e)) => format!("failed: {e}"),
+        _ => "not run yet".into(),
+    });
+    s.push("click to load this point as the setup".into());
+    s.join("\n")
+}
+
+/// The line plot of one key.
+pub fn line(ui: &mut egui::Ui, t: &SweepTable, m: &Shown, units: &[&'static str]) -> Picked {
+    let axis = &t.axes[0];
+    let pts: Vec<[f64; 2]> = (0..t.len())
+        .filter_map(|i| Some([axis.values[i], t.value(i, 0)? * m.scale]))
+        .collect();
+    let failed: Vec<[f64; 2]> = (0..t.len())
+        .filter(|i| t.error(*i).is_some())
+        .map(|i| [axis.values[i], 0.0])
+        .collect();
+    // the plot's hover text borrows the table for the frame: nothing is copied
+    let xs = &axis.values;
+    let nearest =
+        |x: f64| (0..xs.len()).min_by(|a, b| (xs[*a] - x).abs().total_cmp(&(xs[*b] - x).abs()));
+    let resp = Plot::new("sweep line")
+        .height(ui.available_height().max(200.0))
+        .x_axis_label(format!(
+            "{} [{}]",
+            axis.key,
+            units.first().copied().unwrap_or("")
+        ))
+        .y_axis_label(format!("{} [{}]", m.name, m.unit))
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .label_formatter(move |h| {
+            let x = match h {
+                egui_plot::HoverPosition::NearDataPoint { position, .. } => position.x,
+                egui_plot::HoverPosition::Elsewhere { position } => position.x,
+            };
+            Some(point_text(t, nearest(x)?, m, units))
+        })
+        .show(ui, |plot| {
+            plot.line(Line::new(m.name.clone(), PlotPoints::from(pts.clone())));
+            plot.points(
+                Points::new("points", PlotPoints::from(pts))
+                    .radius(4.0)
+                    .filled(true),
+            );
+            if !failed.is_empty() {
+                plot.points(
+                    Points::new("failed", PlotPoints::from(failed))
+                        .shape(MarkerShape::Cross)
+                        .radius(6.0)
+                        .color(FAILED),
+                );
+            }
+        });
+    let at = |p: Option<Pos2>| p.and_then(|p| nearest(resp.transform.value_from_position(p).x));
+    Picked {
+        hovered: at(resp.response.hover_pos()),
+        clicked: if resp.response.clicked() {
+            at(resp.response.interact_pointer_pos())
+        } else {
+            None
+        },
+        cells: None,
+    }
+}
+
+/// The heatmap of two keys: the first along x, the second along y (upwards).
+pub fn heatmap(ui: &mut egui::Ui, t: &SweepTable, m: &Shown, units: &[&str]) -> Picked {
+    let size = Vec2::new(ui.available_width(), ui.available_height().max(220.0));
+    let (rect, resp) = ui.allocate_exact_size(size, Sense::click());
+    let painter = ui.painter_at(rect);
+    let style = ui.style().clone();
+    let text = style.visuals.text_color();
+    let font = egui::FontId::proportional(12.0);
+    let cells = Rect::from_min_max(
+        rect.min + Vec2::new(78.0, 8.0),
+        rect.max - Vec2::new(120.0, 46.0),
+    );
+    if cells.width() < 20.0 || cells.height() < 20.0 {
+        return Picked::default();
+    }
+    let (nx, ny) = (t.axes[0].values.len(), t.axes[1].values.len());
+    let (cw, ch) = (cells.width() / nx as f32, cells.height() / ny as f32);
+    let cell = |a: usize, b: usize| {
+        Rect::from_min_size(
+            Pos2::new(
+                cells.min.x + a as f32 * cw,
+                cells.max.y - (b + 1) as f32 * ch,
+            ),
+            Vec2::new(cw, ch),
+        )
+    };
+    let range = t.range(0);
+    let frac = |v: f64| match range {
+        Some((lo, hi)) if hi > lo => (v - lo) / (hi - lo),
+        _ => 0.5,
+    };
+    for a in 0..nx {
+        for b in 0..ny {
+            let i = a * ny + b;
+            let c = match (t.value(i, 0), t.error(i)) {
+                (Some(v), _) => colour(frac(v)),
+                (None, Some(_)) => FAILED,
+                _ => NOT_RUN,
+            };
+            painter.rect_filled(cell(a, b), 0.0, c);
+        }
+    }
+    // ticks: every value when they fit, else every k-th
+    let every = |n: usize, room: f32, need: f32| ((need * n as f32 / room).ceil() as usize).max(1);
+    let kx = every(nx, cells.width(), 56.0);
+    for a in (0..nx).step_by(kx) {
+        let x = cells.min.x + (a as f32 + 0.5) * cw;
+        painter.line_segment(
+            [Pos2::new(x, cells.max.y), Pos2::new(x, cells.max.y + 4.0)],
+            Stroke::new(1.0, text),
+        );
+        painter.text(
+            Pos2::new(x, cells.max.y + 6.0),
+            egui::Align2::CENTER_TOP,
+            num(t.axes[0].values[a]),
+            font.clone(),
+            text,
+        );
+    }
+    let ky = every(ny, cells.height(), 18.0);
+    for b in (0..ny).step_by(ky) {
+        let y = cells.max.y - (b as f32 + 0.5) * ch;
+        painter.line_segment(
+            [Pos2::new(cells.min.x - 4.0, y), Pos2::new(cells.min.x, y)],
+            Stroke::new(1.0, text),
+        );
+        painter.text(
+            Pos2::new(cells.min.x - 6.0, y),
+            egui::Align2::RIGHT_CENTER,
+            num(t.axes[1].values[b]),
+            font.clone(),
+            text,
+        );
+    }
+    painter.text(
+        Pos2::new(cells.center().x, cells.max.y + 24.0),
+        egui::Align2::CENTER_TOP,
+        format!(
+            "{} [{}]",
+            t.axes[0].key,
+            units.first().copied().unwrap_or("")
+        ),
+        font.clone(),
+        text,
+    );
+    let ylabel = painter.layout_no_wrap(
+        format!(
+            "{} [{}]",
+            t.axes[1].key,
+            units.get(1).copied().unwrap_or("")
+        ),
+        font.clone(),
+        text,
+    );
+    let yl = Pos2::new(rect.min.x + 2.0, cells.center().y + ylabel.size().x / 2.0);
+    painter.add(
+        egui::epaint::TextShape::new(yl, ylabel, text).with_angle(-std::f32::consts::FRAC_PI_2),
+    );
+    // the colour scale and its legend
+    let bar = Rect::from_min_max(
+        Pos2::new(cells.max.x + 16.0, cells.min.y + 18.0),
+        Pos2::new(cells.max.x + 34.0, cells.max.y),
+    );
+    let strips = 64;
+    for k in 0..strips {
+        let f0 = k as f32 / strips as f32;
+        let r = Rect::from_min_max(
+            Pos2::new(
+                bar.min.x,
+                bar.max.y - (f0 + 1.0 / strips as f32) * bar.height(),
+            ),
+            Pos2::new(bar.max.x, bar.max.y - f0 * bar.height() + 0.5),
+        );
+        painter.rect_filled(r, 0.0, colour((k as f64 + 0.5) / strips as f64));
+    }
+    painter.rect_stroke(bar, 0.0, Stroke::new(1.0, text), egui::StrokeKind::Outside);
+    painter.text(
+        Pos2::new(bar.min.x - 4.0, cells.min.y),
+        egui::Align2::LEFT_TOP,
+        format!("{} [{}]", m.name, m.unit),
+        font.clone(),
+        text,
+    );
+    if let Some((lo, hi)) = range {
+        for k in 0..=4 {
+            let f = k as f64 / 4.0;
+            let y = bar.max.y - f as f32 * bar.height();
+            painter.line_segment(
+                [Pos2::new(bar.max.x, y), Pos2::new(bar.max.x + 4.0, y)],
+                Stroke::new(1.0, text),
+            );
+            painter.text(
+                Pos2::new(bar.max.x + 6.0, y),
+                egui::Align2::LEFT_CENTER,
+                num((lo + f * (hi - lo)) * m.scale),
+                font.clone(),
+                text,
+            );
+        }
+    }
+    if t.failed() > 0 {
+        painter.rect_filled(
+            Rect::from_min_size(Pos2::new(bar.min.x, bar.max.y + 8.0), Vec2::splat(10.0)),
+            0.0,
+            FAILED,
+        );
+        painter.text(
+            Pos2::new(bar.min.x + 14.0, bar.max.y + 13.0),
+            egui::Align2::LEFT_CENTER,
+            "failed",
+            font,
+            text,
+        );
+    }
+    let index = |p: Pos2| {
+        if !cells.contains(p) {
+            return None;
+        }
+        let a = (((p.x - cells.min.x) / cw) as usize).min(nx - 1);
+        let b = (((cells.max.y - p.y) / ch) as usize).min(ny - 1);
+        Some(a * ny + b)
+    };
+    let hovered = resp.hover_pos().and_then(index);
+    if let Some(i) = hovered {
+        let (a, b) = (i / ny, i % ny);
+        painter.rect_stroke(
+            cell(a, b),
+            0.0,
+            Stroke::new(2.0, Color32::WHITE),
+            egui::StrokeKind::Inside,
+        );
+    }
+    let clicked = if resp.clicked() {
+        resp.interact_pointer_pos().and_then(index)
+    } else {
+        None
+    };
+    if let Some(i) = hovered {
+        resp.on_hover_ui_at_pointer(|ui| {
+            ui.label(point_text(t, i, m, units));
+        });
+    }
+    Picked {
+        hovered,
+        clicked,
+        cells: Some(cells),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_scale_runs_from_dark_violet_to_yellow() {
+        assert_eq!(colour(0.0), Color32::from_rgb(68, 1, 84));
+        assert_eq!(colour(1.0), Color32::from_rgb(253, 231, 37));
+        assert_eq!(colour(-1.0), colour(0.0));
+        let l = |c: Color32| c.r() as u32 + c.g() as u32 + c.b() as u32;
+        assert!((0..10).all(|k| l(colour(k as f64 / 10.0)) < l(colour((k + 1) as f64 / 10.0))));
+    }
+
+    #[test]
+    fn numbers_in_four_figures() {
+        assert_eq!(num(0.0125), "0.0125");
+        assert_eq!(num(12.345678), "12.35");
+        assert_eq!(num(2000.0), "2000");
+        assert_eq!(num(1.5e-6), "1.500e-6");
+    }
+}

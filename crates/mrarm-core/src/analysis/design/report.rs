@@ -1,0 +1,477 @@
+//! From a sized candidate to what the user reads: the damper table (and its TOML), the outputs
+//! with their units, the checks and the force-velocity curves.
+
+use super::inputs::DesignMode;
+use super::sizing::{Candidate, Context, SMOOTH};
+use super::Design;
+use crate::damper::bingham::Bingham;
+use crate::damper::rotary_shear::{RotaryGeometry, RotaryShear};
+use crate::damper::thermal::Thermal;
+use crate::damper::{Damper, DamperKind};
+use crate::numerics::math::round_sig;
+use crate::scenario::DamperConfig;
+use serde::Serialize;
+use std::fmt::Write as _;
+
+/// One output of the design.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Output {
+    /// What it is.
+    pub name: &'static str,
+    /// Its value, in `unit`.
+    pub value: f64,
+    /// Unit of `value` (display units: mm, mH, ms, kA/m where that reads better).
+    pub unit: &'static str,
+}
+
+/// Outcome of a check.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    /// Within its limit with margin.
+    Pass,
+    /// Within the hard limit, but worth a look.
+    Warn,
+}
+
+/// One check of the design against a limit.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Check {
+    /// What is checked.
+    pub name: &'static str,
+    /// Pass or warn.
+    pub status: Status,
+    /// The numbers: value against limit.
+    pub detail: String,
+}
+
+/// Steady force (or torque) against speed at one current.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Curve {
+    /// Coil current [A].
+    pub current: f64,
+    /// `[speed, force]` pairs [m/s, N] or [rad/s, N m].
+    pub points: Vec<[f64; 2]>,
+}
+
+/// A figure as the designer prints it: four significant digits, integers as integers.
+pub fn short(v: f64) -> String {
+    if (v == v.round() && v.abs() < 1e6) || v.abs() >= 1000.0 {
+        format!("{v:.0}")
+    } else if v.abs() >= 100.0 {
+        format!("{v:.1}")
+    } else if v.abs() >= 10.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    }
+}
+
+/// A number with a unit, for messages.
+pub fn fmt_unit(v: f64, unit: &str) -> String {
+    match unit {
+        "m" => format!("{:.1} mm", v * 1e3),
+        "A/m" => format!("{:.0} kA/m", v / 1e3),
+        "s" => format!("{:.1} ms", v * 1e3),
+        "T" => format!("{v:.2} T"),
+        _ => format!("{v:.3} {unit}"),
+    }
+}
+
+/// The damper table of a candidate.
+pub fn config(ctx: &Context, c: &Candidate) -> DamperConfig {
+    let inp = ctx.inputs;
+    let base = if inp.damper == 2 {
+        DamperConfig::damper2_default()
+    } else {
+        DamperConfig::default()
+    };
+    let field_max = 3.0e5_f64.max(round_sig(1.5 * inp.field_limit, 3));
+    let response_time = round_sig(c.time_constant(), 4).min(0.040);
+    let coil_resistance = round_sig(c.resistance, 4);
+    let clean = |x: f64| round_sig(x, 6);
+    let kind = match inp.mode {
+        DesignMode::Valve => DamperKind::Bingham(Bingham {
+            piston_radius: clean(c.radius),
+            rod_radius: clean(c.rod_radius),
+            gap: clean(c.gap),
+            pole_length: clean(c.pole_length),
+            turns: clean(c.effective_turns),
+            field_max,
+            fluid: ctx.fluid.clone(),
+            response_time,
+            seal_friction: inp.seal_friction,
+            smooth_velocity: SMOOTH[0],
+            preyield_stiffness: crate::damper::bingham::PREYIELD_STIFFNESS,
+            coil_resistance,
+        }),
+        DesignMode::RotaryShear => DamperKind::RotaryShear(RotaryShear {
+            shear_geometry: RotaryGeometry::Drum,
+            shear_radius: clean(c.radius),
+            shear_inner_radius: 0.0,
+            shear_length: clean(c.pole_length),
+            shear_gap: clean(c.gap),
+            shear_faces: 1.0,
+            shear_turns: clean(c.effective_turns),
+            shear_field_max: field_max,
+            shear_fluid: ctx.fluid.clone(),
+            shear_response_time: response_time,
+            friction_torque: inp.seal_friction,
+            smooth_rate: SMOOTH[1],
+            coil_resistance,
+        }),
+    };
+    DamperConfig {
+        mount: base.mount,
+        damper: Damper {
+            kind,
+            thermal: Thermal {
+                ambient: inp.temperature,
+                ..base.damper.thermal
+            },
+        },
+    }
+}
+
+/// The `[damperN]` table as TOML, with a comment that says what it was sized for.
+pub fn table(ctx: &Context, d: &DamperConfig, c: &Candidate) -> String {
+    let inp = ctx.inputs;
+    let (f, s) = (inp.force_unit(), inp.speed_unit());
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "# Sized by `mrarm design`: at least {} {f} at {} A and at most {} {f} at 0 A, at {} {s} \
+         and {} degC.",
+        inp.on_force, inp.i_max, inp.off_force, inp.design_speed, inp.temperature
+    );
+    let _ = writeln!(
+        t,
+        "# Coil: {} turns of {:.3} mm copper wire; the table's turns are the effective number of \
+         the model's H = N I / (2 h) (the steel takes the rest of the ampere-turns).",
+        c.coil_turns,
+        c.wire_diameter * 1e3
+    );
+    if inp.mode == DesignMode::RotaryShear {
+        let _ = writeln!(
+            t,
+            "# A rotary damper acts on the joint itself: the mounting keys are unused."
+        );
+    }
+    // the model first, then the other keys in the order the table writer gives them
+    let mut keys = d.to_table();
+    let model = keys.remove("model");
+    let _ = writeln!(t, "[damper{}]", inp.damper);
+    if let Some(m) = model {
+        let _ = writeln!(t, "model = {m}");
+    }
+    t.push_str(&toml::to_string(&keys).unwrap_or_default());
+    t
+}
+
+/// Builds the design from the chosen candidate.
+pub fn build(ctx: &Context, c: Candidate) -> Design {
+    let inp = ctx.inputs;
+    let cfg = config(ctx, &c);
+    let damper = cfg.damper.clone();
+    let (v, t) = (inp.design_speed, inp.temperature);
+    let on = damper.steady_force(v, inp.i_max, t);
+    let v_off = inp.off_speed.unwrap_or(v);
+    let off = damper.steady_force(v_off, 0.0, t);
+    let table = table(ctx, &cfg, &c);
+    let tau_y = ctx.fluid.yield_stress(c.field);
+    let share = c.circuit.mmf_steel / (c.circuit.mmf_steel + c.circuit.mmf_gap);
+    let f = inp.force_unit();
+    let valve = inp.mode == DesignMode::Valve;
+    let radius_name = if valve {
+        "piston radius r1"
+    } else {
+        "drum radius R"
+    };
+    let length_name = if valve {
+        "pole length Lg (both poles)"
+    } else {
+        "active drum length (both poles)"
+    };
+    let mut outputs = vec![
+        Output {
+            name: radius_name,
+            value: c.radius * 1e3,
+            unit: "mm",
+        },
+        Output {
+            name: "gap h",
+            value: c.gap * 1e3,
+            unit: "mm",
+        },
+        Output {
+            name: length_name,
+            value: c.pole_length * 1e3,
+            unit: "mm",
+        },
+    ];
+    if valve {
+        outputs.push(Output {
+            name: "rod radius",
+            value: c.rod_radius * 1e3,
+            unit: "mm",
+        });
+    }
+    outputs.extend([
+        Output {
+            name: "core radius",
+            value: c.core_radius * 1e3,
+            unit: "mm",
+        },
+        Output {
+            name: "coil width",
+            value: c.coil_width * 1e3,
+            unit: "mm",
+        },
+        Output {
+            name: "wall thickness",
+            value: c.wall * 1e3,
+            unit: "mm",
+        },
+        Output {
+            name: "outer diameter",
+            value: c.outer_diameter * 1e3,
+            unit: "mm",
+        },
+        Output {
+            name: "body length",
+            value: c.body_length * 1e3,
+            unit: "mm",
+        },
+        Output {
+            name: "coil turns",
+            value: c.coil_turns,
+            unit: "",
+        },
+        Output {
+            name: "effective turns (table)",
+            value: cfg_turns(&cfg),
+            unit: "",
+        },
+        Output {
+            name: "wire diameter (bare copper)",
+            value: c.wire_diameter * 1e3,
+            unit: "mm",
+        },
+        Output {
+            name: "coil resistance",
+            value: c.resistance,
+            unit: "ohm",
+        },
+        Output {
+            name: "coil inductance (N Phi / I)",
+            value: c.inductance * 1e3,
+            unit: "mH",
+        },
+        Output {
+            name: "coil time constant L/R",
+            value: c.time_constant() * 1e3,
+            unit: "ms",
+        },
+        Output {
+            name: "coil power at full current",
+            value: c.resistance * inp.i_max * inp.i_max,
+            unit: "W",
+        },
+        Output {
+            name: "current density",
+            value: c.current_density / 1e6,
+            unit: "A/mm^2",
+        },
+        Output {
+            name: "gap field at full current",
+            value: c.field / 1e3,
+            unit: "kA/m",
+        },
+        Output {
+            name: "yield stress at full current",
+            value: tau_y / 1e3,
+            unit: "kPa",
+        },
+        Output {
+            name: "gap flux density",
+            value: c.circuit.gap_flux_density,
+            unit: "T",
+        },
+        Output {
+            name: "steel flux density (highest)",
+            value: c.circuit.steel_max(),
+            unit: "T",
+        },
+        Output {
+            name: "force at full current",
+            value: on,
+            unit: f,
+        },
+        Output {
+            name: "force at 0 A (off-state speed)",
+            value: off,
+            unit: f,
+        },
+        Output {
+            name: "dynamic range (on / off at the design speed)",
+            value: on / damper.steady_force(v, 0.0, t),
+            unit: "",
+        },
+    ]);
+    // regime of the Yang coefficient (eq. 18): the physical limits are c -> 3 when the viscous
+    // drop dominates and c -> 2 when the plastic drop dominates (Buckingham-Reiner slot flow)
+    let regime = match &damper.kind {
+        DamperKind::Bingham(b) => {
+            let eta = b.fluid.viscosity_40 * damper.thermal.viscosity_factor(t);
+            let q = b.area() * v;
+            let dp_eta = b.viscous_coefficient(eta) * v / b.area();
+            let c_coef = b.yang_coefficient(q, eta, tau_y);
+            let dp_tau = c_coef * tau_y * b.pole_length / b.gap;
+            outputs.push(Output {
+                name: "Yang coefficient c (eq. 18)",
+                value: c_coef,
+                unit: "",
+            });
+            outputs.push(Output {
+                name: "dP_tau / dP_eta",
+                value: dp_tau / dp_eta,
+                unit: "",
+            });
+            let ratio = dp_tau / dp_eta;
+            let word = if ratio >= 10.0 {
+                "plastic drop dominates, c near 2"
+            } else if ratio <= 0.1 {
+                "viscous drop dominates, c near 3"
+            } else {
+                "between the limits"
+            };
+            Some(format!(
+                "dP_tau / dP_eta = {ratio:.1}: {word} (c = {c_coef:.3})"
+            ))
+        }
+        _ => None,
+    };
+    let mut checks = vec![];
+    let mut check = |name: &'static str, warn: bool, detail: String| {
+        checks.push(Check {
+            name,
+            status: if warn { Status::Warn } else { Status::Pass },
+            detail,
+        })
+    };
+    check(
+        "force at full current >= target",
+        false,
+        format!("{on:.2} {f} >= {} {f}", inp.on_force),
+    );
+    check(
+        "force at 0 A <= target",
+        false,
+        format!("{off:.2} {f} <= {} {f}", inp.off_force),
+    );
+    check(
+        "gap field against the fluid's saturation",
+        tau_y > 0.95 * ctx.fluid.tau_saturation(),
+        format!(
+            "{:.0} kA/m <= {:.0} kA/m; tau_y {:.1} kPa = {:.0} % of saturation",
+            c.field / 1e3,
+            inp.field_limit / 1e3,
+            tau_y / 1e3,
+            100.0 * tau_y / ctx.fluid.tau_saturation()
+        ),
+    );
+    let steel = c.circuit.steel_max();
+    check(
+        "steel flux density",
+        steel > 1.6,
+        format!(
+            "{steel:.2} T <= {} T (low-carbon steel saturates above about 1.6 T)",
+            inp.steel_flux_max
+        ),
+    );
+    check(
+        "steel's share of the ampere-turns",
+        share > 0.3,
+        format!(
+            "{:.0} % (the model's field law H = N I / (2 h) uses the effective turns; above about 30 % the field at part current is less linear in I)",
+            100.0 * share
+        ),
+    );
+    check(
+        "coil time constant against the paper's 40 ms",
+        c.time_constant() > 0.8 * inp.response_max,
+        format!(
+            "{:.1} ms <= {:.1} ms",
+            c.time_constant() * 1e3,
+            inp.response_max * 1e3
+        ),
+    );
+    check(
+        "supply voltage drives full current",
+        false,
+        format!(
+            "{:.2} V <= {} V",
+            c.resistance * inp.i_max,
+            inp.supply_voltage
+        ),
+    );
+    check(
+        "current density",
+        c.current_density > 6.001e6,
+        format!(
+            "{:.1} A/mm^2 <= {:.1} A/mm^2 (continuous duty above about 6 A/mm^2 heats the coil)",
+            c.current_density / 1e6,
+            inp.current_density_max / 1e6
+        ),
+    );
+    check(
+        "fits the space",
+        false,
+        format!(
+            "diameter {:.1} mm <= {:.1} mm, length {:.1} mm <= {:.1} mm",
+            c.outer_diameter * 1e3,
+            inp.outer_diameter * 1e3,
+            c.body_length * 1e3,
+            inp.length * 1e3
+        ),
+    );
+    let range = on / damper.steady_force(v, 0.0, t);
+    check(
+        "dynamic range",
+        range < 3.0,
+        format!("{range:.1} (on / off at the design speed)"),
+    );
+    if let Some(r) = regime {
+        check("regime of c (eq. 18)", false, r);
+    }
+    let currents = [0.0, 0.25, 0.5, 0.75, 1.0].map(|k| k * inp.i_max);
+    let curves = currents
+        .iter()
+        .map(|&i| Curve {
+            current: i,
+            points: (0..=40)
+                .map(|j| {
+                    let s = 2.0 * v * j as f64 / 40.0;
+                    [s, damper.steady_force(s, i, t)]
+                })
+                .collect(),
+        })
+        .collect();
+    Design {
+        candidate: c,
+        config: cfg,
+        table,
+        outputs,
+        checks,
+        curves,
+        on_force: on,
+        off_force: off,
+    }
+}
+
+fn cfg_turns(d: &DamperConfig) -> f64 {
+    match &d.damper.kind {
+        DamperKind::RotaryShear(r) => r.shear_turns,
+        k => k.bingham().map_or(0.0, |b| b.turns),
+    }
+}

@@ -1,0 +1,46 @@
+//! Linear and stepped-sine FRFs from the road (issue 7, item 9): the linear response has no
+//! geometric filtering, the stepped sines see the road through the wheel's envelope. Below the
+//! bridging amplitude `1 / (r k^2)` they agree; above it the wheel bridges the troughs.
+
+use mrarm_core::analysis::frf::{linear_frf, nonlinear_frf, Input};
+use mrarm_core::presets;
+use mrarm_core::Scenario;
+
+fn quarter_car(radius: f64) -> Scenario {
+    let o: Vec<String> = [
+        "quarter_car.damper.model=viscous".to_string(),
+        "quarter_car.damper.damping=1000".to_string(),
+        "quarter_car.damper.viscosity_temperature_coefficient=0".to_string(),
+        "control.law=constant".to_string(),
+        "terrain.profile=flat".to_string(),
+        format!("quarter_car.wheel_radius={radius}"),
+    ]
+    .to_vec();
+    Scenario::from_toml_with_overrides(presets::find("quarter-car").unwrap().text, "qc", &o)
+        .unwrap()
+}
+
+#[test]
+fn the_wheel_envelope_explains_the_road_frf_gap() {
+    let f = [15.0];
+    let s = quarter_car(0.07);
+    let lin = linear_frf(&s, Input::Road, "z_s", &f, 0.02, &presets::read_data).unwrap()[0];
+    // bridging amplitude at 15 Hz, 0.6 m/s, r = 7 cm: 1 / (r k^2) = 0.58 mm
+    let small = nonlinear_frf(&s, Input::Road, "z_s", &f, 1e-4, &presets::read_data).unwrap()[0];
+    let large = nonlinear_frf(&s, Input::Road, "z_s", &f, 2e-3, &presets::read_data).unwrap()[0];
+    assert!(
+        (small.magnitude / lin.magnitude - 1.0).abs() < 0.01,
+        "{} vs {}",
+        small.magnitude,
+        lin.magnitude
+    );
+    assert!(large.magnitude < 0.6 * lin.magnitude, "{}", large.magnitude);
+    // a wheel far smaller than the wavelength follows the road: no bridging at 2 mm either
+    let point = quarter_car(0.001);
+    let p = nonlinear_frf(&point, Input::Road, "z_s", &f, 2e-3, &presets::read_data).unwrap()[0];
+    assert!(
+        (p.magnitude / lin.magnitude - 1.0).abs() < 0.03,
+        "{}",
+        p.magnitude
+    );
+}
