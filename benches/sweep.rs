@@ -1,6 +1,6 @@
 //! A 20 x 20 sweep of five-second runs of the default preset (terrain.height x control.current1),
 //! in parallel on all cores, as `mrarm sweep` runs it, and on the desktop sweep view's threads
-//! (`std::thread` workers and a channel, `src/app/sweep_threads.rs`). The baseline in the same
+//! (`std::thread` workers and a channel, `crates/mrarm-app/src/views/sweep_threads.rs`). The baseline in the same
 //! process is the same grid on one thread.
 
 mod support;

@@ -1,6 +1,6 @@
-// A Web Worker of the sweep view (src/app/sweep_workers.rs). It loads the workers' wasm module
-// (mrarm_sweep.js: the core without the app, built for speed, src/bin/mrarm_sweep.rs) and runs
-// the core through the exported mrarm_sweep_worker (src/sweep_worker.rs): a setup (the scenario, data files, metrics) is kept; points arrive in
+// A Web Worker of the sweep view (crates/mrarm-app/src/views/sweep_web_workers.rs). It loads the workers' wasm module
+// (mrarm_sweep.js: the core without the app, built for speed, crates/mrarm-sweep-worker/src/main.rs) and runs
+// the core through the exported mrarm_sweep_worker (crates/mrarm-sweep-worker/src/lib.rs): a setup (the scenario, data files, metrics) is kept; points arrive in
 // batches and wait in a queue here, so that the worker never waits for the page's busy thread;
 // it runs one, answers it (its metrics or its error) and yields, so that a cancel, which empties
 // the queue, is read between two points.

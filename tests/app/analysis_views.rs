@@ -103,7 +103,7 @@ fn modes_view_gives_the_cli_modes_animates_them_and_follows_a_change() {
     open(&mut h, "modes", View::Modes);
     let v = view_modes(&h);
     assert_same_modes(&v, &cli_modes(&["default"]), "default");
-    // chassis and arm: the hull's pitch mode with the arm near 2.2 Hz (MODEL.md: "near 2.5 Hz"),
+    // chassis and arm: the hull's pitch mode with the arm near 2.2 Hz (docs/model.md §13: "near 2.5 Hz"),
     // in Hz, not rad/s
     assert!(v.len() >= 3 && (1.5..3.0).contains(&v[0].0), "{v:?}");
     h.get_by_label_contains("8 modes; dampers as viscous 4759.2 / 4759.2 N s/m");
@@ -377,7 +377,7 @@ fn damper_lab_gives_the_cli_loops_and_marks_the_running_field() {
     assert_same_loops(&v, &cli_loops("1", "0,1,2"), "damper 1 at 0, 1, 2 A");
     assert!(v.iter().all(|l| l.2 == 1201), "{v:?}");
     // the default damper: about 8.5 N s/m off (8 N at its 0.24 m/s peak speed with 5 N seal
-    // friction) and up to 115-130 N of yield force at 2 A (MODEL.md section 13)
+    // friction) and up to 115-130 N of yield force at 2 A (docs/model.md §13)
     assert!(v[0].1 < 20.0 && (110.0..140.0).contains(&v[2].1), "{v:?}");
     // the field of the running current (1 A) on Carlson's curve: H = N I / (2 h) = 75 kA/m,
     // tau_y = 271700 phi^1.5239 tanh(6.33e-6 H), phi = 0.32

@@ -1,5 +1,5 @@
 //! A recording without an `x_A` column counts the hinge's horizontal motion from where the level
-//! hinge starts (MODEL.md section 3, `x_A = v t + a_x (cos theta - 1) - a_z sin theta`); the
+//! hinge starts (docs/model.md §3, `x_A = v t + a_x (cos theta - 1) - a_z sin theta`); the
 //! scene draws it where the chassis run it replays was on the road, so that the road's step
 //! meets the tracks when the recorded pitch rises.
 

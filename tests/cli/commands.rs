@@ -1,4 +1,4 @@
-//! The `mrarm` binary end to end: every preset, the CSV columns and JSON names of MODEL.md
+//! The `mrarm` binary end to end: every preset, the CSV columns and JSON names of docs/model.md
 //! section 12, overrides, the damper rig, and errors on bad input.
 
 use std::path::{Path, PathBuf};

@@ -24,7 +24,7 @@ fn base_acc(t: f64) -> ([f64; 2], f64, f64, f64) {
     )
 }
 
-/// Positions of B and C written out from the geometry of MODEL.md section 4.
+/// Positions of B and C written out from the geometry of docs/model.md §4.
 fn points(arm: &Arm, q: [f64; 2], t: f64) -> ([f64; 2], [f64; 2]) {
     let (a, th) = base(t);
     let p1 = th + arm.alpha1_deg.to_radians() + q[0];
@@ -193,7 +193,7 @@ fn two_way_coupling_conserves_energy_without_damping() {
             "damper2.model=none",
             "sim.coupling=two-way",
             "sim.dt=1e-4",
-            // the stiff joints this bound was set with (the default is now MODEL.md's 4000 / 1800)
+            // the stiff joints this bound was set with (the default is now docs/model.md §13's 4000 / 1800)
             "arm.c1=10000",
             "arm.c2=4500",
         ],

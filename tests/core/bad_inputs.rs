@@ -1,4 +1,4 @@
-//! Bad input is an error that names the culprit, never a panic (STYLE.md point 5).
+//! Bad input is an error that names the culprit, never a panic (docs/contributing.md §5).
 
 use crate::support as common;
 

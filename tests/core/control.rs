@@ -1,4 +1,4 @@
-//! Control laws (MODEL.md section 7): each law alone, in closed loop, and passivity.
+//! Control laws (docs/model.md §7): each law alone, in closed loop, and passivity.
 
 use crate::support as common;
 use mrarm_core::parts::control::laws::{desired_force, is_dissipative, pulse, DamperView, Gains};

@@ -1,4 +1,4 @@
-//! Damper models (MODEL.md section 6): hand calculation, published loops, passivity, limits.
+//! Damper models (docs/model.md §6): hand calculation, published loops, passivity, limits.
 
 use mrarm_core::analysis::stroke::{drive, stroke_test, StrokePoint, StrokeTest};
 use mrarm_core::damper::bingham::Bingham;
@@ -29,7 +29,7 @@ fn spencer_loop(volts: f64) -> Vec<StrokePoint> {
 #[test]
 fn mrf132dg_yield_stress_follows_carlson_fit() {
     let f = Fluid::by_name("MRF-132DG").unwrap();
-    // MODEL.md: about 14.7 / 26.8 / 35.4 / 40.8 kPa at 50 / 100 / 150 / 200 kA/m, saturating near 48 kPa
+    // docs/model.md §6: about 14.7 / 26.8 / 35.4 / 40.8 kPa at 50 / 100 / 150 / 200 kA/m, saturating near 48 kPa
     for (h, kpa) in [(50e3, 14.7), (100e3, 26.8), (150e3, 35.4), (200e3, 40.8)] {
         let tau = f.yield_stress(h) / 1e3;
         assert!(

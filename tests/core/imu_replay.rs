@@ -1,6 +1,6 @@
 //! Prescribed motion from an IMU log (issue 7, item 7): a recording with only `t, z_A, theta`
 //! replays a chassis run; the hinge's horizontal motion is reconstructed from the pitch
-//! (`x_A = v t + a_x (cos(theta) - 1) - a_z sin(theta)`, MODEL.md section 3), so the replay's
+//! (`x_A = v t + a_x (cos(theta) - 1) - a_z sin(theta)`, docs/model.md §3), so the replay's
 //! rms and peak |dC| match the chassis run's within 0.5 %.
 
 use crate::support as common;

@@ -13,7 +13,7 @@ use mrarm_core::{Model, Simulation};
 fn held_and_integrated(model: &Model) -> u64 {
     // RK4 alone in both: an integrated rest would take exponential steps (the dampers hold),
     // whose linearisations then fall at other instants than the held run's, moving the outputs
-    // by 1e-8 of their range (tests/exponential.rs checks those against the reference)
+    // by 1e-8 of their range (tests/core/exponential.rs checks those against the reference)
     let mut model = model.clone();
     model.exponential = false;
     let model = &model;

@@ -1,4 +1,4 @@
-//! Wheel-envelope geometry (MODEL.md section 2).
+//! Wheel-envelope geometry (docs/model.md §2).
 
 use mrarm_core::road::Road;
 use mrarm_core::scenario::{ProfileKind, Terrain};

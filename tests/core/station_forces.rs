@@ -1,4 +1,4 @@
-//! The stations' forces (MODEL.md section 4) for every number of road-wheel stations from 2 to
+//! The stations' forces (docs/model.md §4) for every number of road-wheel stations from 2 to
 //! 12: the right-hand side computes them in groups of four lanes, so the counts that fill a group,
 //! leave lanes over, or fill every array are checked against the formulas station by station,
 //! with wheels pushed off the ground so that some contacts are zero.

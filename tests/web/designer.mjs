@@ -78,7 +78,7 @@ export async function designerCheck({ ctx, openPage, state, waitFor, check, shot
       const cli = cliDesign(bin, []);
       check(cli && cli.table === d0.table, `the page's [damper1] table is the one \`mrarm design\` prints (${bin})`);
     } else {
-      console.log("  (no native mrarm binary found: the comparison with `mrarm design` is left to tests/designer_view.rs)");
+      console.log("  (no native mrarm binary found: the comparison with `mrarm design` is left to tests/app/designer_view.rs)");
     }
     await page.waitForTimeout(500);
     await page.screenshot({ path: path.join(shots, `designer-${mode}.png`) });

@@ -124,7 +124,7 @@ for (const mode of modes) {
     const lines = pixels(shot, (r, g, b) => Math.max(r, g, b) - Math.min(r, g, b) > 80, plots);
     check(hull > 1500 && arm > 300, `the robot is drawn (hull ${hull}, arm ${arm} pixels)`);
     check(sky > 20000 && frameBg > 40000 && lines > 200, `the scene and the plots are drawn (sky ${sky}, plot frames ${frameBg}, plot lines ${lines} pixels)`);
-    // the panels are transparent over the frame's clear, which paints their grey (src/app/visuals.rs)
+    // the panels are transparent over the frame's clear, which paints their grey (crates/mrarm-app/src/widgets/visuals.rs)
     const controls = [0, 300, 300, 790];
     const panel = pixels(shot, (r, g, b) => r === 27 && g === 27 && b === 27, controls);
     const area = (controls[2] - controls[0]) * (controls[3] - controls[1]);

@@ -86,7 +86,7 @@ export async function sweepCheck({ ctx, openPage, state, waitFor, check, shots, 
       check(rows.length === 25 && worst === 0, `the page's 25 values are the native \`mrarm sweep\`'s (largest relative difference ${worst})`);
       check(pageCsv === cli, "the downloaded CSV is the file `mrarm sweep` writes, byte for byte");
     } else {
-      console.log("  (no native mrarm binary found: the comparison with `mrarm sweep` is left to tests/sweep_view.rs)");
+      console.log("  (no native mrarm binary found: the comparison with `mrarm sweep` is left to tests/app/sweep_view.rs)");
     }
 
     // clicking a cell loads its point: the highest bump (last column) at 0 A (bottom row)

@@ -85,7 +85,7 @@ export async function workbenchCheck({ browser, url, check, shots, mode }) {
       check(cli.split("\n")[0] === lines[0], "the CSV's header is the command line's");
       check(cli === csv.text, `the exported CSV equals \`mrarm simulate default ${sets.join(" ")} --out\` byte for byte`);
     } else {
-      console.log("  (no native mrarm binary: the CSV is compared with the command line's in tests/workbench_view.rs)");
+      console.log("  (no native mrarm binary: the CSV is compared with the command line's in tests/app/workbench_view.rs)");
     }
     const json = await download(page, copied, "share.export_json");
     const summary = JSON.parse(json.text);

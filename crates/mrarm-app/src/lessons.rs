@@ -1,7 +1,7 @@
 //! Lessons: short guided experiments from the paper. Each loads a preset with a few keys set, pins
 //! a reference run first where the lesson compares two setups, says what to watch and what to
 //! change, and names the equation behind it (the "about the model" window has them all). The
-//! figures quoted in the texts are checked against the core in `tests/lessons.rs`.
+//! figures quoted in the texts are checked against the core in `tests/app/lessons.rs`.
 
 use crate::live::compare::Compare;
 use crate::live::runner::LiveSim;

@@ -16,9 +16,8 @@ pub mod widgets;
 use eframe::egui;
 use live::perf::FrameTimes;
 use live::runner::LiveSim;
-use mrarm_core::Scenario;
 use panels::controls::Controls;
-use panels::layout::Layout;
+use panels::layout::PanelChoices;
 use views::plots::Plots;
 pub use views::scene_view::{SceneLayout, ViewState};
 
@@ -41,11 +40,11 @@ pub struct MrArmApp {
     /// Scene view state.
     pub view: ViewState,
     /// Which panels are shown.
-    pub layout: Layout,
+    pub layout: PanelChoices,
     /// Where the scene was drawn in the last frame.
     pub scene_layout: SceneLayout,
     /// The panels shown in the last frame.
-    pub shown: panels::layout::Shown,
+    pub shown: panels::layout::PanelsShown,
     /// Physical pixels per point in the last frame (browser zoom times the UI scale).
     pub pixels_per_point: f32,
     /// The window's size in points in the last frame.
@@ -102,9 +101,9 @@ impl MrArmApp {
             sweep: views::sweep::SweepView::default(),
             analysis: views::analysis::Analysis::default(),
             view: ViewState::default(),
-            layout: Layout::default(),
+            layout: PanelChoices::default(),
             scene_layout: SceneLayout::default(),
-            shown: panels::layout::Shown::default(),
+            shown: panels::layout::PanelsShown::default(),
             pixels_per_point: 1.0,
             screen: egui::Vec2::ZERO,
             frame_times: FrameTimes::default(),
@@ -172,13 +171,6 @@ impl MrArmApp {
     /// Pins the running setup as a reference (the Pin button and the p key).
     pub fn pin_reference(&mut self) -> bool {
         self.compare.pin(&self.live)
-    }
-
-    /// Loads a scenario directly (tests, hooks).
-    pub fn set_scenario(&mut self, s: Scenario) {
-        if let Err(e) = self.live.apply(s) {
-            self.live.messages.error(&e, "not applied");
-        }
     }
 
     /// Opens files dropped on the window: read at once on the desktop; in the browser read

@@ -1,9 +1,9 @@
-//! The protocol of the sweep view's Web Workers (`src/app/sweep_workers.rs` is the page's side):
+//! The protocol of the sweep view's Web Workers (`crates/mrarm-app/src/views/sweep_web_workers.rs` is the page's side):
 //! a worker keeps one setup (the scenario as TOML, the data files the user loaded, the metrics)
 //! and answers each point (`KEY=VALUE` overrides) with its metrics or its error, as JSON text.
 //!
 //! The workers run their own wasm module, built from this crate without the app
-//! (`src/bin/mrarm_sweep.rs`, profile `wasm-worker` at `opt-level = 3`): the page's module is
+//! (`crates/mrarm-sweep-worker/src/main.rs`, profile `wasm-worker` at `opt-level = 3`): the page's module is
 //! built for size, and the core in it runs at under half of native speed (docs/app.md,
 //! "Sweeps"). Nothing here needs a browser: the native tests call [`message`] as a worker would.
 

@@ -1,5 +1,5 @@
 //! The bodies of the fuzz targets, shared by the cargo-fuzz targets (`fuzz/fuzz_targets/*.rs`
-//! include this file) and the stable harness (`tests/fuzz_inputs.rs`): each takes raw bytes,
+//! include this file) and the stable harness (`tests/core/fuzz_inputs.rs`): each takes raw bytes,
 //! drives one input kind through the core, and panics only where the core breaks a promise
 //! (a panic inside the core, a loaded scenario that does not read back, a refused value that
 //! leaves the scenario changed).

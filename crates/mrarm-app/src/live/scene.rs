@@ -116,7 +116,7 @@ pub fn damper_color(f: f64, scale: f64) -> [f32; 4] {
 }
 
 /// The sample as the scene places it along the road. A recording without an `x_A` column has
-/// its hinge's horizontal motion counted from where the level hinge starts (MODEL.md section 3),
+/// its hinge's horizontal motion counted from where the level hinge starts (docs/model.md §3),
 /// a chassis run its world x from where the CG starts: the scene draws the recording `a_x`
 /// further on, where a chassis run's hinge starts, so that the road's steps meet the tracks when
 /// the recorded pitch says they did (the measured-motion preset's recording is of the default

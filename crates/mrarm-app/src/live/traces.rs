@@ -1,7 +1,7 @@
 //! The plotted traces and their min/max envelope.
 //!
 //! A plot shows the traces of [`TRACES`] (in display units: mm, mrad) and any output column of
-//! the model (MODEL.md section 12, SI, the CSV's own table [`Column`]): trace `k` is `TRACES[k]`
+//! the model (docs/model.md §12, SI, the CSV's own table [`Column`]): trace `k` is `TRACES[k]`
 //! for `k < TRACES.len()`, else column `k - TRACES.len()`. Besides the raw history the runner
 //! keeps an [`Envelope`]: the window cut into [`BUCKETS`] buckets of equal duration, each holding
 //! every trace's minimum and maximum with their times (the robot's 15 + 33 traces: 1024 buckets

@@ -15,7 +15,7 @@ pub const CONTROLS_MIN_WIDTH: f32 = 900.0;
 
 /// The user's choices; `None` follows the window's width.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Layout {
+pub struct PanelChoices {
     /// Show the control panel.
     pub controls: Option<bool>,
     /// Show the metrics panel.
@@ -26,23 +26,23 @@ pub struct Layout {
 
 /// The panels shown this frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Shown {
+pub struct PanelsShown {
     /// The control panel.
     pub controls: bool,
     /// The metrics panel.
     pub metrics: bool,
 }
 
-impl Layout {
+impl PanelChoices {
     /// What to show on a window of `size` points.
-    pub fn shown(&self, size: egui::Vec2) -> Shown {
+    pub fn shown(&self, size: egui::Vec2) -> PanelsShown {
         if self.plots_maximised {
-            return Shown {
+            return PanelsShown {
                 controls: false,
                 metrics: false,
             };
         }
-        Shown {
+        PanelsShown {
             controls: self.controls.unwrap_or(size.x >= CONTROLS_MIN_WIDTH),
             metrics: self.metrics.unwrap_or(size.x >= METRICS_MIN_WIDTH),
         }
@@ -50,7 +50,7 @@ impl Layout {
 }
 
 /// The top bar.
-pub fn top_bar(app: &mut MrArmApp, ui: &mut egui::Ui, shown: Shown) {
+pub fn top_bar(app: &mut MrArmApp, ui: &mut egui::Ui, shown: PanelsShown) {
     ui.horizontal_wrapped(|ui| {
         let mut c = shown.controls;
         if ui

@@ -21,7 +21,7 @@ pub const DESKTOP_PAGE: &str = "http://127.0.0.1:8080/";
 /// What the user asked to export.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ExportKind {
-    /// The time series (MODEL.md section 12 columns).
+    /// The time series (docs/model.md §12 columns).
     Csv,
     /// The summary metrics.
     Json,

@@ -8,7 +8,7 @@
 //! A URL with a query starts from the preset and the query, not from the remembered setup, so a
 //! shared link opens what it says. A setup that reads a file the user loaded is not remembered.
 
-use crate::panels::layout::Layout;
+use crate::panels::layout::PanelChoices;
 use crate::MrArmApp;
 use mrarm_core::Scenario;
 use serde::{Deserialize, Serialize};
@@ -85,7 +85,7 @@ impl MrArmApp {
     /// no longer loads is reported and the preset stays.
     pub fn restore(&mut self, ctx: &eframe::egui::Context, json: &str, with_setup: bool) {
         let s = UiState::from_json(json);
-        self.layout = Layout {
+        self.layout = PanelChoices {
             controls: s.controls,
             metrics: s.metrics,
             plots_maximised: s.plots_maximised,

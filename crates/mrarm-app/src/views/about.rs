@@ -1,5 +1,5 @@
 //! The "about the model" window: the equations the simulator solves, section by section, as the
-//! model card (MODEL.md) states them, with the paper's equation numbers. A lesson's "about"
+//! model reference (docs/model.md) states them, with the paper's equation numbers. A lesson's "about"
 //! button opens it at its section.
 
 use eframe::egui;

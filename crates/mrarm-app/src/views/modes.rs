@@ -277,7 +277,7 @@ pub fn displacement(m: &Mode, amplitude: f64, phase: f64) -> Vec<f64> {
 }
 
 /// The rest pose moved by displacements `disp` of the coordinates `names`: hull heave and pitch
-/// move hinge A with the hull (`x_A`, `z_A` from the hinge offset, MODEL.md section 3), the
+/// move hinge A with the hull (`x_A`, `z_A` from the hinge offset, docs/model.md §3), the
 /// wheels and the joints follow their own coordinates.
 pub fn pose(model: &Model, rest: &Sample, names: &[String], disp: &[f64]) -> Sample {
     let mut s = *rest;

@@ -10,7 +10,7 @@
 //! point from [`mrarm_core::analysis::sweep::point_metrics`], as the command line runs it.
 
 use crate::live::runner::LiveSim;
-use crate::views::sweep_plot::{self, Shown};
+use crate::views::sweep_plot::{self, MetricShown};
 #[cfg(not(target_arch = "wasm32"))]
 use crate::views::sweep_threads as backend;
 #[cfg(target_arch = "wasm32")]
@@ -50,7 +50,7 @@ pub struct AxisChoice {
 
 /// The sweep view.
 pub struct SweepView {
-    /// Shown in place of the scene and the plots.
+    /// MetricShown in place of the scene and the plots.
     pub open: bool,
     /// The swept keys: one or two.
     pub axes: Vec<AxisChoice>,
@@ -122,7 +122,7 @@ impl Default for SweepView {
 }
 
 /// How a metric is shown: lengths in mm, the rest in SI.
-pub fn shown(metric: &str) -> Shown {
+pub fn shown(metric: &str) -> MetricShown {
     let unit = METRICS
         .iter()
         .find(|(n, _)| *n == metric)
@@ -132,7 +132,7 @@ pub fn shown(metric: &str) -> Shown {
     } else {
         (1.0, unit)
     };
-    Shown {
+    MetricShown {
         name: metric.to_string(),
         scale,
         unit,

@@ -8,10 +8,10 @@ use mrarm_core::analysis::sweep::table::SweepTable;
 
 /// How the metric is shown: its name, unit on screen and the factor from SI.
 #[derive(Clone, Debug)]
-pub struct Shown {
+pub struct MetricShown {
     /// The metric's summary name.
     pub name: String,
-    /// Shown value = SI value times this.
+    /// MetricShown value = SI value times this.
     pub scale: f64,
     /// Unit on screen.
     pub unit: &'static str,
@@ -70,7 +70,7 @@ pub fn num(v: f64) -> String {
 }
 
 /// The text for point `i`: its keys and its value (or its error).
-pub fn point_text(t: &SweepTable, i: usize, m: &Shown, units: &[&str]) -> String {
+pub fn point_text(t: &SweepTable, i: usize, m: &MetricShown, units: &[&str]) -> String {
     let mut s: Vec<String> = t.points[i]
         .iter()
         .zip(units)
@@ -86,7 +86,7 @@ pub fn point_text(t: &SweepTable, i: usize, m: &Shown, units: &[&str]) -> String
 }
 
 /// The line plot of one key.
-pub fn line(ui: &mut egui::Ui, t: &SweepTable, m: &Shown, units: &[&'static str]) -> Picked {
+pub fn line(ui: &mut egui::Ui, t: &SweepTable, m: &MetricShown, units: &[&'static str]) -> Picked {
     let axis = &t.axes[0];
     let pts: Vec<[f64; 2]> = (0..t.len())
         .filter_map(|i| Some([axis.values[i], t.value(i, 0)? * m.scale]))
@@ -146,7 +146,7 @@ pub fn line(ui: &mut egui::Ui, t: &SweepTable, m: &Shown, units: &[&'static str]
 }
 
 /// The heatmap of two keys: the first along x, the second along y (upwards).
-pub fn heatmap(ui: &mut egui::Ui, t: &SweepTable, m: &Shown, units: &[&str]) -> Picked {
+pub fn heatmap(ui: &mut egui::Ui, t: &SweepTable, m: &MetricShown, units: &[&str]) -> Picked {
     let size = Vec2::new(ui.available_width(), ui.available_height().max(220.0));
     let (rect, resp) = ui.allocate_exact_size(size, Sense::click());
     let painter = ui.painter_at(rect);

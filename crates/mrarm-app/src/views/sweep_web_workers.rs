@@ -2,7 +2,7 @@
 //!
 //! The page starts `navigator.hardwareConcurrency` module workers (at least one) from
 //! `sweep_worker.js`, once, and keeps them. Each loads the workers' own wasm module
-//! (`mrarm_sweep.js`: the core without the app, built for speed, `src/bin/mrarm_sweep.rs`) and
+//! (`mrarm_sweep.js`: the core without the app, built for speed, `crates/mrarm-sweep-worker/src/main.rs`) and
 //! answers through its exported `mrarm_sweep_worker` ([`mrarm_sweep_worker::message`]): a job
 //! first sends every worker its setup (the scenario as TOML, the data files, the metrics), then a batch of points each,
 //! which wait in the worker's own queue; answers (each point's metrics or its error) top a

@@ -112,11 +112,6 @@ impl Messages {
         self.list.retain(|m| m.kind != Kind::Error);
     }
 
-    /// Whether any error is shown.
-    pub fn has_error(&self) -> bool {
-        self.list.iter().any(|m| m.kind == Kind::Error)
-    }
-
     /// The texts, oldest first.
     pub fn texts(&self) -> Vec<String> {
         self.list.iter().map(|m| m.text.clone()).collect()

@@ -15,7 +15,7 @@ use mrarm_core::{Scenario, SimError};
 
 /// How the page presents one key.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Param {
+pub struct PageKey {
     /// Dotted scenario key.
     pub key: &'static str,
     /// Short symbol (used in messages: "c1 must satisfy 0 < c1 <= ...").
@@ -44,8 +44,8 @@ pub use mrarm_core::scenario::registry::key::{
 /// `name`
 pub const NAME: &str = "name";
 
-const fn p(key: &'static str, short: &'static str, name: &'static str) -> Param {
-    Param {
+const fn p(key: &'static str, short: &'static str, name: &'static str) -> PageKey {
+    PageKey {
         key,
         short,
         name,
@@ -56,8 +56,8 @@ const fn p(key: &'static str, short: &'static str, name: &'static str) -> Param 
 }
 
 /// Every control, in the order of the panel.
-pub const PARAMS: &[Param] = &[
-    Param {
+pub const PARAMS: &[PageKey] = &[
+    PageKey {
         scale: 1e3,
         shown_unit: Some("mm"),
         ..p(HEIGHT, "h", "bump height h")
@@ -72,11 +72,11 @@ pub const PARAMS: &[Param] = &[
     p(M_B, "m_B", "m_B"),
     p(M_C, "m_C", "m_C"),
     p(PAYLOAD, "payload", "payload"),
-    Param {
+    PageKey {
         ui_max_from: Some(I_MAX),
         ..p(CURRENT1, "I1", "current I1")
     },
-    Param {
+    PageKey {
         ui_max_from: Some(I_MAX),
         ..p(CURRENT2, "I2", "current I2")
     },
@@ -85,12 +85,12 @@ pub const PARAMS: &[Param] = &[
     p(ALPHA, "share", "hybrid share"),
     p(KP, "Kp", "Kp"),
     p(KD, "Kd", "Kd"),
-    Param {
+    PageKey {
         ui_max_from: Some(I_MAX),
         ..p(PULSE_CURRENT, "pulse current", "pulse current")
     },
     p(PULSE_PERIOD, "period", "pulse period"),
-    Param {
+    PageKey {
         ui_max_from: Some(PULSE_PERIOD),
         ..p(PULSE_WIDTH, "width", "pulse width")
     },
@@ -98,11 +98,11 @@ pub const PARAMS: &[Param] = &[
 ];
 
 /// The control of a key.
-pub fn find(key: &str) -> Option<&'static Param> {
+pub fn find(key: &str) -> Option<&'static PageKey> {
     PARAMS.iter().find(|p| p.key == key)
 }
 
-impl Param {
+impl PageKey {
     /// The registry's entry of the key.
     pub fn entry(&self) -> Option<&'static registry::Param> {
         registry::find(self.key)
@@ -143,7 +143,7 @@ pub fn short_of(key: &str) -> String {
 /// A value as written in an error, in the control's unit.
 pub fn show_value(key: &str, value: &str) -> String {
     let unit = find(key)
-        .map(Param::unit)
+        .map(PageKey::unit)
         .or_else(|| registry::find(key).map(|e| e.info.unit));
     let scale = find(key).map_or(1.0, |p| p.scale);
     match (unit, value.trim().parse::<f64>()) {
@@ -186,7 +186,7 @@ pub fn set(s: &Scenario, changes: &[(&str, f64)]) -> Result<Scenario, SimError> 
 /// value the core refused, shown in red instead.
 pub fn slider(
     ui: &mut egui::Ui,
-    p: &Param,
+    p: &PageKey,
     label: &str,
     s: &Scenario,
     rejected: Option<f64>,

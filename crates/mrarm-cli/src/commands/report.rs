@@ -1,6 +1,6 @@
 //! `mrarm report TABLE`: prints the result tables that the README and the docs quote, so that
 //! they are regenerated rather than typed. Each committed table sits between the markers
-//! `<!-- report TABLE -->` and `<!-- /report -->`; `tests/tables.rs` fails when a committed table
+//! `<!-- report TABLE -->` and `<!-- /report -->`; `tests/cli/tables.rs` fails when a committed table
 //! differs from what this command prints now.
 
 use crate::commands::laws::laws_markdown;

@@ -15,7 +15,7 @@ use std::path::PathBuf;
 pub struct SimulateArgs {
     /// Scenario TOML file, or a preset name (see `mrarm presets`).
     pub scenario: String,
-    /// Write the time series here (CSV, columns of MODEL.md section 12).
+    /// Write the time series here (CSV, columns of docs/model.md §12).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Write the summary metrics here (JSON).

@@ -1,4 +1,4 @@
-//! Frequency response (MODEL.md section 10): transmissibility from `z_A`, `theta` or the road to
+//! Frequency response (docs/model.md §10): transmissibility from `z_A`, `theta` or the road to
 //! an output, from the linearised model or from stepped-sine runs of the full model.
 //!
 //! Inputs: `z_A` and `theta` move hinge A of an arm on an otherwise still hull (prescribed base

@@ -1,4 +1,4 @@
-//! Identification of a recorded oscillation (MODEL.md section 10, the paper's "dynamic
+//! Identification of a recorded oscillation (docs/model.md §10, the paper's "dynamic
 //! characteristics according to the results of the oscillation analysis"): the dominant
 //! frequency by FFT peak; frequency and damping ratio by a nonlinear least-squares fit of one
 //! damped mode with an offset to the record ([`crate::analysis::decay_fit`], the primary estimate,

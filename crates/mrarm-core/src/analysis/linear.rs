@@ -1,4 +1,4 @@
-//! Linearisation at the static equilibrium (MODEL.md section 10): modes and frequency responses.
+//! Linearisation at the static equilibrium (docs/model.md §10): modes and frequency responses.
 //!
 //! Every damper is replaced by its equivalent viscous damper at a stated rod-speed amplitude `V`
 //! (harmonic balance: the coefficient that absorbs the same energy per cycle,

@@ -1,5 +1,5 @@
 //! A damper on a test rig: a sinusoidal stroke `x = A sin(2 pi f t)` imposed on one damper
-//! (MODEL.md section 10, "Damper characterisation"; Spencer et al. 1997 test conditions).
+//! (docs/model.md §10, "Damper characterisation"; Spencer et al. 1997 test conditions).
 
 use crate::budget;
 use crate::damper::{Damper, DamperKind, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};

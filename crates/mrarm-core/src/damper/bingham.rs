@@ -1,5 +1,5 @@
 //! MR damper in valve mode with an annular gap: Bingham plastic pressure drop with the Yang
-//! coefficient (paper eq. 17-19, MODEL.md section 6.1).
+//! coefficient (paper eq. 17-19, docs/model.md §6.1).
 //!
 //! `dP = 12 eta Q Lg / (w h^3) + c tau_y(H) Lg / h`, `Q = A_p v`, `w = pi (r1 + r2)`,
 //! `c = 2.07 + 12 Q eta / (12 Q eta + 0.8 w h^2 tau_y)` (Yang et al. 2002), so that
@@ -57,30 +57,30 @@ pub struct Geometry {
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Bingham {
-    /// Piston radius `r1` [m] (default 0.010).
+    /// Piston radius `r1` [m].
     pub piston_radius: f64,
-    /// Rod radius [m] (default 0.004, below `piston_radius`).
+    /// Rod radius [m].
     pub rod_radius: f64,
-    /// Annular gap `h = r2 - r1` [m] (default 0.001).
+    /// Annular gap `h = r2 - r1` [m].
     pub gap: f64,
-    /// Active pole length `Lg` [m] (default 0.006).
+    /// Active pole length `Lg` [m].
     pub pole_length: f64,
-    /// Coil turns `N_coil` [-] (default 150).
+    /// Coil turns `N_coil` [-].
     pub turns: f64,
-    /// Upper limit of the gap field [A/m] (default 3e5).
+    /// Upper limit of the gap field [A/m].
     pub field_max: f64,
-    /// The MR fluid, by name in scenario files (default `"MRF-132DG"`).
+    /// The MR fluid, by name in scenario files.
     #[serde(with = "super::fluid::by_name")]
     pub fluid: Fluid,
-    /// Field response time constant (coil L/R and fluid) [s] (default 0.010); 0 is instantaneous.
+    /// Field response time constant (coil L/R and fluid) [s]; 0 is instantaneous.
     pub response_time: f64,
-    /// Seal friction force [N] (default 5).
+    /// Seal friction force [N].
     pub seal_friction: f64,
-    /// Velocity `v_s` that regularises sign(v) as tanh(v / v_s) [m/s] (default 0.001).
+    /// Velocity `v_s` that regularises sign(v) as tanh(v / v_s) [m/s].
     pub smooth_velocity: f64,
-    /// Coil resistance [ohm] (default 5); sets the coil power `I^2 R`.
+    /// Coil resistance [ohm]; sets the coil power `I^2 R`.
     pub coil_resistance: f64,
-    /// Pre-yield stiffness `k_p` of the elastic-plastic element [N/m] (default 1e7); 0 regularises
+    /// Pre-yield stiffness `k_p` of the elastic-plastic element [N/m]; 0 regularises
     /// the sign with `smooth_velocity` instead. Not used by the Maxwell model, whose series spring
     /// is its pre-yield element.
     pub preyield_stiffness: f64,

@@ -41,12 +41,12 @@ pub struct BoucWen {
     pub n: f64,
     /// Voltage filter rate [1/s].
     pub eta: f64,
-    /// Scale of all forces, for dampers of other sizes [-] (default 1).
+    /// Scale of all forces, for dampers of other sizes [-].
     pub force_scale: f64,
     /// Current driver: volts per ampere of commanded current [V/A] (default 1.125, so 2 A gives
     /// 2.25 V).
     pub driver_gain: f64,
-    /// Coil resistance [ohm] (default 5); sets the coil power `I^2 R`.
+    /// Coil resistance [ohm]; sets the coil power `I^2 R`.
     pub coil_resistance: f64,
 }
 
@@ -98,11 +98,6 @@ pub struct BoucWenRates {
 }
 
 impl BoucWen {
-    /// Spencer's published prototype.
-    pub fn spencer_1997() -> BoucWen {
-        BoucWen::default()
-    }
-
     /// Force and state rates at stroke `x` [m], rod speed `v` [m/s], filtered voltage `u` [V],
     /// evolutionary variable `z` [m], internal displacement `y` [m], commanded voltage `v_cmd` [V].
     pub fn rates(&self, x: f64, v: f64, u: f64, z: f64, y: f64, v_cmd: f64) -> BoucWenRates {

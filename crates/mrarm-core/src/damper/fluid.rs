@@ -1,4 +1,4 @@
-//! MR fluids: yield stress versus field, viscosity (paper Fig. 8; MODEL.md section 6.1).
+//! MR fluids: yield stress versus field, viscosity (paper Fig. 8; docs/model.md §6.1).
 
 use crate::numerics::math::Libm;
 

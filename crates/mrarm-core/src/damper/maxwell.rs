@@ -14,11 +14,11 @@ pub struct Maxwell {
     /// The inner damper.
     #[serde(flatten)]
     pub inner: Bingham,
-    /// Series spring `c_s` [N/m] (default 2e5).
+    /// Series spring `c_s` [N/m].
     pub series_stiffness: f64,
-    /// Parallel spring `c_p` [N/m] (default 0).
+    /// Parallel spring `c_p` [N/m].
     pub parallel_stiffness: f64,
-    /// Preload `F0` (gas spring) [N] (default 0).
+    /// Preload `F0` (gas spring) [N].
     pub preload: f64,
 }
 

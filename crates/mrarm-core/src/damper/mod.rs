@@ -1,4 +1,4 @@
-//! Damper models (MODEL.md section 6), each with the same interface: given the stroke, the rod
+//! Damper models (docs/model.md §6), each with the same interface: given the stroke, the rod
 //! speed and the commanded coil current, the force and the rates of the damper's own states.
 //!
 //! Sign convention: the force `R` is positive when it resists extension, so the power absorbed by
@@ -46,7 +46,7 @@ pub const SETTLED_MARGIN: f64 = 0.5;
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Viscous {
-    /// Damping coefficient at the reference temperature [N s/m] (default 300).
+    /// Damping coefficient at the reference temperature [N s/m].
     pub damping: f64,
 }
 
@@ -159,7 +159,7 @@ pub struct Damper {
 }
 
 impl Default for Damper {
-    /// The default MR damper (Bingham, MODEL.md section 13).
+    /// The default MR damper (Bingham, docs/model.md §13).
     fn default() -> Self {
         Damper {
             kind: DamperKind::Bingham(Bingham::default()),
@@ -252,7 +252,7 @@ impl Damper {
     }
 
     /// Force at rest at the nominal length with the initial internal states [N]: the part of the
-    /// static load that the drive's holding torque balances (MODEL.md section 4, preloads).
+    /// static load that the drive's holding torque balances (docs/model.md §4, preloads).
     pub fn rest_force(&self) -> f64 {
         match &self.kind {
             DamperKind::BoucWen(bw) => bw.rest_force(),

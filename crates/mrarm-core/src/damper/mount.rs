@@ -1,4 +1,4 @@
-//! Damper mounting geometry (MODEL.md section 5, the paper's Subsystem R_1, R_2).
+//! Damper mounting geometry (docs/model.md §5, the paper's Subsystem R_1, R_2).
 //!
 //! In the frame of the preceding body with the joint at the origin and the lever's nominal
 //! direction along +x, the rod end is `P(q) = d (cos q, sin q)`; the body end is fixed at
@@ -10,15 +10,15 @@
 use crate::numerics::math::Libm;
 use serde::{Deserialize, Serialize};
 
-/// The mounting keys of a `[damperN]` table (MODEL.md section 5).
+/// The mounting keys of a `[damperN]` table (docs/model.md §5).
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct MountConfig {
-    /// Rod end: distance from the joint along the lever `d_i` [m] (default 0.25 / 0.15).
+    /// Rod end: distance from the joint along the lever `d_i` [m].
     pub mount_distance: f64,
-    /// Angle between lever and damper axis at q = 0, `phi_i` [deg] (default 75 / 60).
+    /// Angle between lever and damper axis at q = 0, `phi_i` [deg].
     pub mount_angle_deg: f64,
-    /// Damper length at q = 0, `L_i` [m] (default 0.30 / 0.20).
+    /// Damper length at q = 0, `L_i` [m].
     pub length: f64,
 }
 

@@ -38,30 +38,30 @@ pub enum RotaryGeometry {
 pub struct RotaryShear {
     /// `"drum"` (default) or `"disc"`.
     pub shear_geometry: RotaryGeometry,
-    /// Drum radius, or the disc's outer sheared radius [m] (default 0.035).
+    /// Drum radius, or the disc's outer sheared radius [m].
     pub shear_radius: f64,
-    /// Inner sheared radius of a disc [m] (default 0.015; unused for a drum).
+    /// Inner sheared radius of a disc [m].
     pub shear_inner_radius: f64,
-    /// Active (field-carrying) axial length of a drum [m] (default 0.020; unused for a disc).
+    /// Active (field-carrying) axial length of a drum [m].
     pub shear_length: f64,
-    /// Fluid gap `h` [m] (default 0.001).
+    /// Fluid gap `h` [m].
     pub shear_gap: f64,
-    /// Number of sheared faces [-] (default 1; a disc sheared on both sides has 2).
+    /// Number of sheared faces [-].
     pub shear_faces: f64,
-    /// Coil turns `N` in `H = N I / (2 h)` [-] (default 150).
+    /// Coil turns `N` in `H = N I / (2 h)` [-].
     pub shear_turns: f64,
-    /// Upper limit of the gap field [A/m] (default 3e5).
+    /// Upper limit of the gap field [A/m].
     pub shear_field_max: f64,
-    /// The MR fluid, by name in scenario files (default `"MRF-132DG"`).
+    /// The MR fluid, by name in scenario files.
     #[serde(with = "super::fluid::by_name")]
     pub shear_fluid: Fluid,
-    /// Field response time constant (coil L/R and fluid) [s] (default 0.010).
+    /// Field response time constant (coil L/R and fluid) [s].
     pub shear_response_time: f64,
-    /// Seal and bearing friction torque [N m] (default 0.1).
+    /// Seal and bearing friction torque [N m].
     pub friction_torque: f64,
-    /// Rate that regularises sign(omega) as tanh(omega / smooth_rate) [rad/s] (default 0.005).
+    /// Rate that regularises sign(omega) as tanh(omega / smooth_rate) [rad/s].
     pub smooth_rate: f64,
-    /// Coil resistance [ohm] (default 5); sets the coil power `I^2 R`.
+    /// Coil resistance [ohm]; sets the coil power `I^2 R`.
     pub coil_resistance: f64,
 }
 

@@ -1,4 +1,4 @@
-//! Lumped heating of a damper: `C_th T' = P - hA (T - T_amb)` (MODEL.md section 6, "Heating").
+//! Lumped heating of a damper: `C_th T' = P - hA (T - T_amb)` (docs/model.md §6, "Heating").
 
 use crate::numerics::math::Libm;
 use serde::{Deserialize, Serialize};
@@ -7,19 +7,19 @@ use serde::{Deserialize, Serialize};
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Thermal {
-    /// Lumped heat capacity `C_th` [J/K] (default 150).
+    /// Lumped heat capacity `C_th` [J/K].
     pub heat_capacity: f64,
-    /// Heat transfer to ambient `hA` [W/K] (default 0.5).
+    /// Heat transfer to ambient `hA` [W/K].
     pub heat_transfer: f64,
-    /// Ambient (and initial) temperature [degC] (default 20).
+    /// Ambient (and initial) temperature [degC].
     #[serde(rename = "ambient_temperature")]
     pub ambient: f64,
     /// Temperature at which the viscosities (and a viscous damper's coefficient) are given
-    /// [degC] (default 40).
+    /// [degC].
     #[serde(rename = "reference_temperature")]
     pub reference: f64,
     /// Exponential viscosity coefficient `k` in `eta(T) = eta_ref exp(-k (T - T_ref))` [1/K]
-    /// (default 0.025, hydraulic oil; MR fluids are nearer 0.02).
+    ///.
     #[serde(rename = "viscosity_temperature_coefficient")]
     pub viscosity_coefficient: f64,
 }
@@ -48,7 +48,7 @@ impl Thermal {
     /// grid of [`ANCHOR_SPACING`]: the first factor through libm, the second by its series to the
     /// fourth power, whose first omitted term is below 1e-22 of the result. The result is a
     /// function of `t` alone and agrees with the exponential to rounding (1e-15 from -40 to
-    /// 200 degC, `tests/damper_memo.rs`), and a caller that keeps a
+    /// 200 degC, `tests/core/damper_memo.rs`), and a caller that keeps a
     /// [`ViscosityMemo`] (a damper during a run) calls libm again only when the temperature
     /// moves to another anchor (every 4 mK).
     pub fn viscosity_factor(&self, t: f64) -> f64 {

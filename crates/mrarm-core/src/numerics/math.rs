@@ -1,4 +1,4 @@
-//! Elementary functions that give the same bits on every target (STYLE.md point 2: the same
+//! Elementary functions that give the same bits on every target (docs/contributing.md §2: the same
 //! model, state and inputs give the same bytes out on native and on wasm). The standard
 //! library's `f64::sin`, `exp`, `powf`, ... call the platform's C library on native (glibc on
 //! Linux) but a port of musl's libm on wasm32, and the two differ in the last bit now and then;

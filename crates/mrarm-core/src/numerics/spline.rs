@@ -1,5 +1,5 @@
 //! Natural cubic spline with analytic first and second derivatives: the smooth interpolation of
-//! measured base motion (MODEL.md section 3, "Prescribed motion").
+//! measured base motion (docs/model.md §3, "Prescribed motion").
 
 /// A natural cubic spline through `(x_i, y_i)`.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,16 +39,6 @@ impl Spline {
             y: y.to_vec(),
             m,
         }
-    }
-
-    /// First knot.
-    pub fn x_first(&self) -> f64 {
-        self.x[0]
-    }
-
-    /// Last knot.
-    pub fn x_last(&self) -> f64 {
-        self.x[self.x.len() - 1]
     }
 
     /// Value, first and second derivative at `t` (clamped to the knot range).

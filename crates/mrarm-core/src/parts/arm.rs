@@ -1,4 +1,4 @@
-//! The two-mass manipulator (MODEL.md section 4, paper eq. 13).
+//! The two-mass manipulator (docs/model.md §4, paper eq. 13).
 //!
 //! Lagrange's equations with Rayleigh dissipation for point masses reduce to d'Alembert's form
 //! `sum_k m_k (dr_k/dq_i) . (r_k'' + g z) + dPi_el/dq_i + dPhi/dq_i' = Q_i`. With
@@ -7,7 +7,7 @@
 //! `B'' = A'' + l1 (theta'' + q1'') n1 - l1 p1'^2 e1`,
 //! `C'' = B'' + l2 (theta'' + q1'' + q2'') n2 - l2 p2'^2 e2`,
 //! `dB/dq1 = l1 n1`, `dC/dq1 = l1 n1 + l2 n2`, `dC/dq2 = l2 n2`, which gives the mass matrix of
-//! MODEL.md (`M11 = (m_B+m_C) l1^2 + m_C l2^2 + 2 m_C l1 l2 cos s`, ...) and the right-hand side
+//! docs/model.md §4 (`M11 = (m_B+m_C) l1^2 + m_C l2^2 + 2 m_C l1 l2 cos s`, ...) and the right-hand side
 //! below. A test checks these equations against a finite-difference Lagrangian.
 
 use crate::numerics::math::Libm;
@@ -197,39 +197,5 @@ impl ArmModel {
         let [m11, m12, m22] = self.mass_matrix_cos(elbow.1);
         let det = m11 * m22 - m12 * m12;
         [(m22 * f1 - m12 * f2) / det, (m11 * f2 - m12 * f1) / det]
-    }
-
-    /// Kinetic energy [J] for base velocity `vel_a` [m/s], pitch rate `dtheta` and joint state.
-    pub fn kinetic_energy(
-        &self,
-        vel_a: [f64; 2],
-        theta: f64,
-        dtheta: f64,
-        q: [f64; 2],
-        dq: [f64; 2],
-    ) -> f64 {
-        let p = self.pose([0.0, 0.0], theta, q);
-        let w1 = dtheta + dq[0];
-        let w2 = w1 + dq[1];
-        let vb = [
-            vel_a[0] - self.l1 * w1 * p.p1.lsin(),
-            vel_a[1] + self.l1 * w1 * p.p1.lcos(),
-        ];
-        let vc = [
-            vb[0] - self.l2 * w2 * p.p2.lsin(),
-            vb[1] + self.l2 * w2 * p.p2.lcos(),
-        ];
-        0.5 * self.m_b * (vb[0] * vb[0] + vb[1] * vb[1])
-            + 0.5 * self.m_c * (vc[0] * vc[0] + vc[1] * vc[1])
-    }
-
-    /// Potential energy [J]: gravity of B and C (A at world height `z_a`), joint springs, drive preloads.
-    pub fn potential_energy(&self, z_a: f64, theta: f64, q: [f64; 2]) -> f64 {
-        let p = self.pose([0.0, z_a], theta, q);
-        G * (self.m_b * p.b[1] + self.m_c * p.c[1])
-            + 0.5 * self.c1 * q[0] * q[0]
-            + 0.5 * self.c2 * q[1] * q[1]
-            - self.tau10 * q[0]
-            - self.tau20 * q[1]
     }
 }

@@ -1,4 +1,4 @@
-//! The tracked chassis in the pitch plane (MODEL.md section 3): hull heave `z` and pitch `theta`
+//! The tracked chassis in the pitch plane (docs/model.md §3): hull heave `z` and pitch `theta`
 //! at the hull's centre of gravity O, one unsprung mass per road-wheel station, suspension springs
 //! and dampers, and unilateral track/ground contact.
 //!

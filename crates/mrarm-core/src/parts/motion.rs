@@ -1,10 +1,10 @@
-//! Prescribed base motion from a measured CSV `t,z_A,theta[,x_A]` (MODEL.md section 3), the way
+//! Prescribed base motion from a measured CSV `t,z_A,theta[,x_A]` (docs/model.md §3), the way
 //! the paper measured it from video: interpolated by cubic splines and differentiated analytically.
 //!
 //! A recording often holds only `t, z_A, theta` (an IMU on the hull and a height). The hinge's
 //! horizontal motion then follows from the hull's rigid-body kinematics at constant forward speed
 //! `v`: the CG moves as `x_O = v t - a_x`, and A sits at hull-frame offset `(a_x, a_z)`, so
-//! `x_A = v t + a_x (cos(theta) - 1) - a_z sin(theta)` (MODEL.md section 3: world x = 0 where
+//! `x_A = v t + a_x (cos(theta) - 1) - a_z sin(theta)` (docs/model.md §3: world x = 0 where
 //! the level hinge starts; a chassis run has it at the CG, so its `x_A` is `a_x` more),
 //! `x_A' = v - theta' (a_x sin(theta) + a_z cos(theta))`,
 //! `x_A'' = -theta'' (a_x sin(theta) + a_z cos(theta)) - theta'^2 (a_x cos(theta) - a_z sin(theta))`.

@@ -1,4 +1,4 @@
-//! The two-mass oscillator of paper Fig. 3 (MODEL.md section 8): a sprung mass on a suspension
+//! The two-mass oscillator of paper Fig. 3 (docs/model.md §8): a sprung mass on a suspension
 //! (spring `k` and any damper model) over an unsprung mass on a tyre/track spring `k_t` that can
 //! only push, driven by the road profile under a wheel of `quarter_car.wheel_radius` at
 //! `quarter_car.speed`. States: `z_s, z_u, z_s', z_u'` (deviations from static equilibrium) in the

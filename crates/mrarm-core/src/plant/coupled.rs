@@ -1,4 +1,4 @@
-//! Two-way coupling (MODEL.md section 3): hull heave and pitch and the two joints as one system.
+//! Two-way coupling (docs/model.md §3): hull heave and pitch and the two joints as one system.
 //!
 //! Generalised coordinates `g = (z, theta, q1, q2)`. The hull is a rigid body of mass `M_h` with
 //! its CG at O and inertia `J_h`; the arm's masses sit at B and C. d'Alembert's form gives

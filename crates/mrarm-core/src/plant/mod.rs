@@ -1,4 +1,4 @@
-//! The plants: what is simulated, as one enum with a variant per model (STYLE.md point 11). Each
+//! The plants: what is simulated, as one enum with a variant per model (docs/contributing.md §11). Each
 //! plant owns its state layout, right-hand side, output sample and columns, what its controller
 //! senses of each damper, its fastest linear rates and its static contact loads; the pipelines
 //! (integrator, run, outputs) and the analyses ask the plant and never branch on the model.
@@ -26,10 +26,10 @@ use nalgebra::Complex;
 /// What is simulated.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Plant {
-    /// The tracked robot with its two-link arm (MODEL.md sections 3-5); its parts are the
+    /// The tracked robot with its two-link arm (docs/model.md §3-§5); its parts are the
     /// model's chassis, motion, arm and mounts.
     Robot,
-    /// The two-mass oscillator of paper Fig. 3 (MODEL.md section 8) with damper 1 as its
+    /// The two-mass oscillator of paper Fig. 3 (docs/model.md §8) with damper 1 as its
     /// suspension damper.
     QuarterCar(QuarterCarModel),
 }
@@ -236,7 +236,7 @@ impl Plant {
         }
     }
 
-    /// The output columns: MODEL.md section 12 for the robot, the oscillator's own otherwise.
+    /// The output columns: docs/model.md §12 for the robot, the oscillator's own otherwise.
     pub fn columns(&self, model: &Model) -> Vec<Column> {
         match self {
             Plant::Robot => robot::columns(model.chassis.stations().len()),

@@ -1,4 +1,4 @@
-//! The two-mass oscillator as a plant (paper Fig. 3, MODEL.md section 8): its state layout
+//! The two-mass oscillator as a plant (paper Fig. 3, docs/model.md §8): its state layout
 //! (`z_s, z_u, z_s', z_u'`, then the damper), right-hand side, what its controller senses, its
 //! output columns and its fastest rates. The constants live in [`crate::parts::oscillator`].
 

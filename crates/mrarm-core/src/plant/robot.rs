@@ -1,6 +1,6 @@
-//! The tracked robot with its arm (MODEL.md sections 3-5): the right-hand side in the fixed order
+//! The tracked robot with its arm (docs/model.md §3-§5): the right-hand side in the fixed order
 //! road -> chassis -> hinge A kinematics -> arm -> damper geometry -> damper forces ->
-//! accelerations (STYLE.md point 3), and what the robot shows its controller and its outputs.
+//! accelerations (docs/contributing.md §3), and what the robot shows its controller and its outputs.
 
 use super::Probe;
 use crate::damper::{DAMPER_SLOTS, HOLD_MARGIN, SLOT_ENERGY, SLOT_TEMPERATURE};
@@ -375,7 +375,7 @@ pub fn sample(model: &Model, state: &State, p: &Probe) -> Sample {
     out
 }
 
-/// The robot's output columns (MODEL.md section 12, then `E1, E2, z_hull`) for `stations`
+/// The robot's output columns (docs/model.md §12, then `E1, E2, z_hull`) for `stations`
 /// road-wheel stations.
 pub fn columns(stations: usize) -> Vec<Column> {
     let mut c = vec![

@@ -1,4 +1,4 @@
-//! One output sample (MODEL.md section 12) and the output columns that read it: what each plant
+//! One output sample (docs/model.md §12) and the output columns that read it: what each plant
 //! produces, and what the CSV, the plots and the analyses read.
 
 use crate::plant::model::Model;
@@ -60,7 +60,7 @@ pub struct Sample {
     pub z_w: [f64; MAX_WHEELS],
 }
 
-/// One output column: its name in the CSV (MODEL.md section 12), its unit, and where its value
+/// One output column: its name in the CSV (docs/model.md §12), its unit, and where its value
 /// comes from. The CSV, the plots and the analyses read the same table
 /// ([`crate::plant::Plant::columns`]).
 #[derive(Clone, Debug)]

@@ -1,4 +1,4 @@
-//! The road (MODEL.md section 2): the ground profile `z_g(x)` and the envelope that a road wheel
+//! The road (docs/model.md §2): the ground profile `z_g(x)` and the envelope that a road wheel
 //! of radius `r` rolls on, `z_e(x) = max_{|u|<=r} [z_g(x+u) + sqrt(r^2-u^2)] - r`.
 //!
 //! Rectangular protrusions use the closed form of the envelope (exact at the edges); other

@@ -1,4 +1,4 @@
-//! The road as a track station feels it (MODEL.md section 3, "Track contact"; docs/model.md,
+//! The road as a track station feels it (docs/model.md §3, "Track contact"; docs/model.md,
 //! "Track contact").
 //!
 //! A road wheel of radius `r` rests on the track's belt, and the belt's pad under it rests on the

@@ -1,4 +1,4 @@
-//! Metrics of a run (MODEL.md section 9), accumulated over the output samples.
+//! Metrics of a run (docs/model.md §9), accumulated over the output samples.
 
 use crate::numerics::math::at_least;
 use crate::plant::model::Model;
@@ -6,7 +6,7 @@ use crate::plant::Sample;
 use crate::state::MAX_WHEELS;
 use serde::{Deserialize, Serialize};
 
-/// The summary of a run; JSON names as in MODEL.md section 12.
+/// The summary of a run; JSON names as in docs/model.md §12.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     /// Scenario name.

@@ -10,7 +10,7 @@ use crate::plant::Probe;
 
 /// Largest product of a damper's local decay rate and the step [-] (RK4's real-axis stability
 /// limit is 2.79; 0.5 keeps rms and peak |dC| of the default robot with Bouc-Wen dampers within
-/// 0.5 % of a 1e-5 s reference, `tests/damper_details.rs`).
+/// 0.5 % of a 1e-5 s reference, `tests/core/damper_details.rs`).
 pub const STIFF_RATE_DT: f64 = 0.5;
 
 /// Smallest step the limit may impose [s]: below it a run is better refused by divergence than

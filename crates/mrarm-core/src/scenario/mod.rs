@@ -1,4 +1,4 @@
-//! Scenario files (MODEL.md section 11): typed tables, loading with overrides, validation.
+//! Scenario files (docs/model.md §11): typed tables, loading with overrides, validation.
 
 pub(crate) mod damper_table;
 pub mod link;

@@ -1,5 +1,7 @@
-//! The scenario file's tables (MODEL.md section 11). Every field documents its unit, default and
-//! valid range; [`super::validate`] enforces the ranges.
+//! The scenario file's tables (docs/model.md §11). Every field documents its meaning and unit;
+//! its default, valid range and description for users are its registry entry's
+//! ([`super::registry`], listed by `mrarm keys` and docs/scenario.md), and [`super::validate`]
+//! enforces the ranges.
 
 pub use crate::damper::DamperModel;
 use crate::damper::{Damper, DamperKind, Viscous};
@@ -9,10 +11,10 @@ use serde::{Deserialize, Serialize};
 #[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum ModelKind {
-    /// Tracked chassis with the two-link arm (MODEL.md sections 3-5).
+    /// Tracked chassis with the two-link arm (docs/model.md §3-§5).
     #[default]
     Robot,
-    /// Two-mass oscillator of paper Fig. 3 (MODEL.md section 8).
+    /// Two-mass oscillator of paper Fig. 3 (docs/model.md §8).
     QuarterCar,
 }
 
@@ -54,9 +56,9 @@ impl Coupling {
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Scenario {
-    /// Free text shown in listings (default: "unnamed").
+    /// Free text shown in listings.
     pub name: String,
-    /// `"robot"` (default) or `"quarter-car"`.
+    /// `"robot"` or `"quarter-car"`.
     pub model: ModelKind,
     /// Integration and output settings.
     pub sim: SimConfig,
@@ -97,9 +99,9 @@ impl Default for Scenario {
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct SimConfig {
-    /// Simulated time [s] (default 8, range (0, 3600]).
+    /// Simulated time [s].
     pub duration: f64,
-    /// Output samples per second [Hz] (default 500, range [1, 1e5]).
+    /// Output samples per second [Hz].
     pub output_rate: f64,
     /// `"two-way"` or `"one-way"` (the paper's method). Default: two-way for a simulated chassis
     /// (the arm's reaction at A acts on the hull), one-way with `chassis.motion` (a recording
@@ -109,7 +111,7 @@ pub struct SimConfig {
     /// Largest RK4 time step [s] (range [1e-6, 2e-3]). Leave it out for the automatic choice:
     /// 5e-4 s, reduced where a damper or the wheels need less for stability and accuracy.
     pub dt: Option<f64>,
-    /// Half-width of the band that defines the settling time of C [m] (default 0.001, range (0, 1]).
+    /// Half-width of the band that defines the settling time of C [m].
     pub settle_band: f64,
 }
 
@@ -125,7 +127,7 @@ impl Default for SimConfig {
     }
 }
 
-/// Road profile kinds (MODEL.md section 2).
+/// Road profile kinds (docs/model.md §2).
 #[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum ProfileKind {
@@ -160,25 +162,25 @@ impl ProfileKind {
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Terrain {
-    /// Profile kind (default `"step"`).
+    /// Profile kind.
     pub profile: ProfileKind,
-    /// Protrusion height [m] (default 0.06, range (0, 0.5]).
+    /// Protrusion height [m].
     pub height: f64,
-    /// Protrusion length along x [m] (default 0.25, range (0, 100]).
+    /// Protrusion length along x [m].
     pub length: f64,
-    /// World x of the first leading edge, or where sine/random roads begin [m] (default 1.94, range [-100, 1e4]).
+    /// World x of the first leading edge, or where sine/random roads begin [m].
     pub start: f64,
-    /// Number of protrusions for `"steps"` (default 3, range [1, 1000]).
+    /// Number of protrusions for `"steps"`.
     pub count: u32,
-    /// Leading edge to leading edge of `"steps"` [m] (default 1.5, must exceed `length`).
+    /// Leading edge to leading edge of `"steps"` [m].
     pub spacing: f64,
-    /// Sine amplitude [m] (default 0.02, range (0, 0.5]).
+    /// Sine amplitude [m].
     pub amplitude: f64,
-    /// Sine wavelength [m] (default 1.0, range [0.05, 1000]).
+    /// Sine wavelength [m].
     pub wavelength: f64,
-    /// ISO 8608 road class, `"A"` (best) to `"H"` (default `"C"`).
+    /// ISO 8608 road class, `"A"` (best) to `"H"`.
     pub class: String,
-    /// Seed of the random road (default 1); the same seed gives the same road everywhere.
+    /// Seed of the random road; the same seed gives the same road everywhere.
     pub seed: u64,
     /// CSV file with header `x,z` [m], relative to the scenario file (profile `"file"`).
     pub path: String,
@@ -202,36 +204,36 @@ impl Default for Terrain {
     }
 }
 
-/// `[chassis]`: the tracked hull (MODEL.md section 3, table of section 13).
+/// `[chassis]`: the tracked hull (docs/model.md §3, table of §13).
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Chassis {
-    /// Forward speed [m/s] (default 0.6, range [0, 20]).
+    /// Forward speed [m/s].
     pub speed: f64,
-    /// Hull mass without the arm [kg] (default 180, range (0, 1e5]).
+    /// Hull mass without the arm [kg].
     pub mass: f64,
-    /// Hull pitch inertia about its own centre of gravity, without the arm [kg m^2] (default 25, range (0, 1e6]).
+    /// Hull pitch inertia about its own centre of gravity, without the arm [kg m^2].
     pub pitch_inertia: f64,
-    /// Road-wheel stations, x in the hull frame from the hull's CG [m] (default -0.44..0.44 in 5 steps; 2 to 12 stations).
+    /// Road-wheel stations, x in the hull frame from the hull's CG [m].
     pub wheel_x: Vec<f64>,
-    /// Road-wheel radius [m] (default 0.07, range (0, 1]).
+    /// Road-wheel radius [m].
     pub wheel_radius: f64,
-    /// Unsprung mass per station [kg] (default 4, range (0, 1e3]).
+    /// Unsprung mass per station [kg].
     pub wheel_mass: f64,
-    /// Suspension stiffness per station [N/m] (default 2.5e4, range (0, 1e8]).
+    /// Suspension stiffness per station [N/m].
     pub suspension_stiffness: f64,
-    /// Suspension damping per station [N s/m] (default 600, range [0, 1e6]).
+    /// Suspension damping per station [N s/m].
     pub suspension_damping: f64,
-    /// Track/ground contact stiffness per station [N/m] (default 2.5e5, range (0, 1e9]).
+    /// Track/ground contact stiffness per station [N/m].
     pub track_stiffness: f64,
-    /// Track/ground contact damping per station [N s/m] (default 200, range [0, 1e6]).
+    /// Track/ground contact damping per station [N s/m].
     pub track_damping: f64,
-    /// Length of the track pad under each road wheel over which the road is averaged [m] (default
-    /// 0.10, range [0, 1]); 0 is a rigid wheel on the road's envelope (docs/model.md, "Track contact").
+    /// Length of the track pad under each road wheel over which the road is averaged [m]; 0 is a
+    /// rigid wheel on the road's envelope (docs/model.md §3, "Track contact").
     pub track_pad_length: f64,
-    /// Hinge A in the hull frame from the hull's CG, `[a_x, a_z]` [m] (default [0.30, 0.20]).
+    /// Hinge A in the hull frame from the hull's CG, `[a_x, a_z]` [m].
     pub hinge: [f64; 2],
-    /// Height of the hull's CG above the flat ground at rest [m] (default 0.30, range (0, 5]); it places
+    /// Height of the hull's CG above the flat ground at rest [m]; it places
     /// the robot in world coordinates (outputs, drawing) and does not change the dynamics.
     pub cg_height: f64,
     /// Optional CSV `t,z_A,theta[,x_A]` of measured base motion, relative to the scenario file.
@@ -260,32 +262,32 @@ impl Default for Chassis {
     }
 }
 
-/// `[arm]`: the two-link manipulator (MODEL.md section 4, paper Fig. 1).
+/// `[arm]`: the two-link manipulator (docs/model.md §4, paper Fig. 1).
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Arm {
-    /// Length of link AB [m] (default 0.70, range (0, 10]).
+    /// Length of link AB [m].
     pub l1: f64,
-    /// Length of link BC [m] (default 0.60, range (0, 10]).
+    /// Length of link BC [m].
     pub l2: f64,
-    /// Nominal angle of AB relative to the hull, counter-clockwise from +x [deg] (default 40, range [-180, 180]).
+    /// Nominal angle of AB relative to the hull, counter-clockwise from +x [deg].
     pub alpha1_deg: f64,
-    /// Nominal angle of BC relative to AB [deg] (default -70, range [-180, 180]).
+    /// Nominal angle of BC relative to AB [deg].
     pub alpha2_deg: f64,
-    /// Mass concentrated at hinge B [kg] (default 8, range (0, 1e4]).
+    /// Mass concentrated at hinge B [kg].
     pub m_b: f64,
-    /// Mass concentrated at C, gripper without payload [kg] (default 5, range (0, 1e4]).
+    /// Mass concentrated at C, gripper without payload [kg].
     pub m_c: f64,
-    /// Payload held at C [kg] (default 0, range [0, 1e4]).
+    /// Payload held at C [kg].
     pub payload: f64,
-    /// Torsional stiffness of the rotary assembly at A [N m/rad] (default 4000, MODEL.md's value,
-    /// range (0, 1e8]); decided from two-way runs, see docs/model.md ("Arm").
+    /// Torsional stiffness of the rotary assembly at A [N m/rad]; its default is decided from
+    /// two-way runs (docs/model.md §13, "The joint stiffnesses").
     pub c1: f64,
-    /// Torsional stiffness of the rotary assembly at B [N m/rad] (default 1800, range (0, 1e8]).
+    /// Torsional stiffness of the rotary assembly at B [N m/rad].
     pub c2: f64,
-    /// Viscous resistance of the assembly at A [N m s/rad] (default 6, range [0, 1e6]).
+    /// Viscous resistance of the assembly at A [N m s/rad].
     pub b1: f64,
-    /// Viscous resistance of the assembly at B [N m s/rad] (default 3, range [0, 1e6]).
+    /// Viscous resistance of the assembly at B [N m s/rad].
     pub b2: f64,
 }
 
@@ -322,7 +324,7 @@ pub struct DamperConfig {
 }
 
 impl DamperConfig {
-    /// The default of `[damper2]`: the same damper, mounted at the elbow (section 13).
+    /// The default of `[damper2]`: the same damper, mounted at the elbow (docs/model.md §13).
     pub fn damper2_default() -> Self {
         DamperConfig {
             mount: MountConfig {
@@ -342,7 +344,7 @@ impl DamperConfig {
 
 pub use crate::damper::mount::MountConfig;
 
-/// Control laws (MODEL.md section 7).
+/// Control laws (docs/model.md §7).
 #[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum Law {
@@ -394,47 +396,47 @@ impl Switching {
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct Control {
-    /// Control law (default `"constant"`).
+    /// Control law.
     pub law: Law,
-    /// Current of damper 1 for `law = "constant"` [A] (default 1.0, range [0, i_max]).
+    /// Current of damper 1 for `law = "constant"` [A].
     pub current1: f64,
-    /// Current of damper 2 for `law = "constant"` [A] (default 1.0, range [0, i_max]).
+    /// Current of damper 2 for `law = "constant"` [A].
     pub current2: f64,
-    /// Largest current the driver delivers [A] (default 2.0, range (0, 100]).
+    /// Largest current the driver delivers [A].
     pub i_max: f64,
-    /// Controller sample rate [Hz] (default 1000, range [1, 1e5]).
+    /// Controller sample rate [Hz].
     pub sample_rate: f64,
-    /// `"on-off"` (default) or `"continuous"` for skyhook, groundhook and hybrid.
+    /// `"on-off"` or `"continuous"` for skyhook, groundhook and hybrid.
     pub switching: Switching,
-    /// Skyhook damping [N m s/rad for the arm's joints, N s/m for the quarter car] (default 40, range [0, 1e7]).
+    /// Skyhook damping [N m s/rad for the arm's joints, N s/m for the quarter car].
     pub skyhook_gain: f64,
-    /// Groundhook damping [same units] (default 40, range [0, 1e7]).
+    /// Groundhook damping [same units].
     pub groundhook_gain: f64,
-    /// Skyhook share of `hybrid` [-] (default 0.5, range [0, 1]).
+    /// Skyhook share of `hybrid` [-].
     pub hybrid_alpha: f64,
-    /// Stiffness of the `feedback` law on dC [N/m] (default 2000, range [0, 1e8]).
+    /// Stiffness of the `feedback` law on dC [N/m].
     pub feedback_kp: f64,
-    /// Damping of the `feedback` law on dC' [N s/m] (default 400, range [0, 1e7]).
+    /// Damping of the `feedback` law on dC' [N s/m].
     pub feedback_kd: f64,
-    /// Pulse current of `pulse` [A] (default 2.0, range [0, i_max]).
+    /// Pulse current of `pulse` [A].
     pub pulse_current: f64,
-    /// Pulse period [s] (default 0.1, range (0, 100]).
+    /// Pulse period [s].
     pub pulse_period: f64,
-    /// Pulse width [s] (default 0.05, range [0, pulse_period]).
+    /// Pulse width [s].
     pub pulse_width: f64,
-    /// Standard deviation of the joint-angle sensors' noise [rad] (default 0, range [0, 1]).
+    /// Standard deviation of the joint-angle sensors' noise [rad].
     pub noise_angle: f64,
-    /// Standard deviation of the rate sensors' noise (joint rates, hull gyro) [rad/s] (default 0, range [0, 100]).
+    /// Standard deviation of the rate sensors' noise (joint rates, hull gyro) [rad/s].
     pub noise_rate: f64,
-    /// Standard deviation of the accelerometer's noise [m/s^2] (default 0, range [0, 1000]).
+    /// Standard deviation of the accelerometer's noise [m/s^2].
     pub noise_accel: f64,
-    /// Standard deviation of the damper force sensors' noise [N] (default 0, range [0, 1e5]).
+    /// Standard deviation of the damper force sensors' noise [N].
     pub noise_force: f64,
-    /// Resolution of the joint encoders [rad] (default 0: ideal, range [0, 0.1]).
+    /// Resolution of the joint encoders [rad].
     pub resolution_angle: f64,
-    /// Sensor-to-command delay [s], rounded to whole samples (default 0, range [0, 0.1]).
+    /// Sensor-to-command delay [s], rounded to whole samples.
     pub delay: f64,
-    /// Seed of the sensor noise (default 1).
+    /// Seed of the sensor noise.
     pub seed: u64,
 }
 
@@ -470,17 +472,17 @@ impl Default for Control {
 #[derive(Serialize, Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct QuarterCar {
-    /// Sprung mass `m_s` [kg] (default 50, range (0, 1e5]).
+    /// Sprung mass `m_s` [kg].
     pub sprung_mass: f64,
-    /// Unsprung mass `m_u` [kg] (default 6, range (0, 1e5]).
+    /// Unsprung mass `m_u` [kg].
     pub unsprung_mass: f64,
-    /// Suspension stiffness `k` [N/m] (default 2.5e4, range (0, 1e9]).
+    /// Suspension stiffness `k` [N/m].
     pub stiffness: f64,
-    /// Tyre/track stiffness `k_t` [N/m] (default 2.5e5, range (0, 1e10]).
+    /// Tyre/track stiffness `k_t` [N/m].
     pub tyre_stiffness: f64,
-    /// Forward speed over the road [m/s] (default 0.6).
+    /// Forward speed over the road [m/s].
     pub speed: f64,
-    /// Radius of the wheel that rolls on the road's envelope [m] (default 0.07).
+    /// Radius of the wheel that rolls on the road's envelope [m].
     pub wheel_radius: f64,
     /// Suspension damper: a damper table as `[damper1]`, mounted straight (stroke = suspension travel).
     pub damper: DamperConfig,

@@ -24,32 +24,32 @@ pub enum DesignMode {
 pub struct DesignInputs {
     /// `"valve"` (default) or `"rotary-shear"`.
     pub mode: DesignMode,
-    /// Which damper table to write, 1 (joint A) or 2 (joint B) (default 1); it also sets the
+    /// Which damper table to write, 1 (joint A) or 2 (joint B); it also sets the
     /// mounting keys of a valve-mode damper to that damper's defaults.
     pub damper: u8,
-    /// Speed at which the forces are specified [m/s or rad/s] (default 0.1 m/s, 0.4 rad/s; range (0, 10]).
+    /// Speed at which the forces are specified [m/s or rad/s].
     pub design_speed: f64,
-    /// Largest off-state (0 A) force at `off_speed` [N or N m] (default 20 N, 1 N m; range (0, 1e6]).
+    /// Largest off-state (0 A) force at `off_speed` [N or N m].
     pub off_force: f64,
     /// Speed at which the off-state force is given [m/s or rad/s] (default: the design speed;
     /// range (0, 10]).
     pub off_speed: Option<f64>,
-    /// Smallest force at full current at the design speed [N or N m] (default 150 N, 8 N m; range (0, 1e6]).
+    /// Smallest force at full current at the design speed [N or N m].
     pub on_force: f64,
     /// Working stroke of a valve-mode damper [m] (default 0.03, range (0, 2]; unused for rotary).
     pub stroke: f64,
-    /// Largest outer diameter of the damper body [m] (default 0.04 valve, 0.12 rotary; range (0, 2]).
+    /// Largest outer diameter of the damper body [m].
     pub outer_diameter: f64,
     /// Largest length of the body (poles, coil, stroke and end allowance) [m] (default 0.2 valve,
     /// 0.08 rotary; range (0, 5]).
     pub length: f64,
-    /// MR fluid by name (default `"MRF-132DG"`).
+    /// MR fluid by name.
     pub fluid: String,
-    /// Largest coil current [A] (default 2, range (0, 100]).
+    /// Largest coil current [A].
     pub i_max: f64,
-    /// Supply voltage of the coil driver [V] (default 12, range (0, 1000]).
+    /// Supply voltage of the coil driver [V].
     pub supply_voltage: f64,
-    /// Design (ambient) temperature [degC] (default 20, range [-40, 150]); the fluid's viscosity
+    /// Design (ambient) temperature [degC]; the fluid's viscosity
     /// and the copper's resistivity are taken at it.
     pub temperature: f64,
     /// Largest gap field at full current [A/m] (default 200e3, the paper's set-point near the
@@ -59,22 +59,22 @@ pub struct DesignInputs {
     /// steel near 1.5 T, so that the steel takes a moderate share of the ampere-turns; range
     /// [0.2, 2.0]).
     pub steel_flux_max: f64,
-    /// Largest coil time constant L/R [s] (default 0.040, the paper's response time; range (0, 0.040]).
+    /// Largest coil time constant L/R [s].
     pub response_max: f64,
-    /// Smallest gap [m] (default 0.5e-3, the usual lower end of MR valve gaps; range [0.05e-3, gap_max)).
+    /// Smallest gap [m].
     pub gap_min: f64,
-    /// Largest gap [m] (default 2e-3, range (gap_min, 0.01]).
+    /// Largest gap [m].
     pub gap_max: f64,
-    /// Rod radius as a share of the piston radius [-] (default 0.4, range [0, 0.8]; valve only).
+    /// Rod radius as a share of the piston radius [-].
     pub rod_ratio: f64,
-    /// Seal friction [N or N m] (default 5 N, 0.1 N m; range [0, on_force)).
+    /// Seal friction [N or N m].
     pub seal_friction: f64,
-    /// Copper share of the coil's winding window [-] (default 0.6, range (0, 0.9]).
+    /// Copper share of the coil's winding window [-].
     pub fill_factor: f64,
     /// Largest current density in the copper [A/m^2] (default 6e6, continuous duty of a small
     /// potted coil; range (0, 5e7]).
     pub current_density_max: f64,
-    /// Length taken by end caps, seals and bearings [m] (default 0.03 valve, 0.02 rotary; range [0, 1]).
+    /// Length taken by end caps, seals and bearings [m].
     pub end_length: f64,
 }
 

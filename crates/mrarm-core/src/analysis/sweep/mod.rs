@@ -1,4 +1,4 @@
-//! Parameter grids for sweeps (MODEL.md section 10): any scenario keys over a grid, any metric
+//! Parameter grids for sweeps (docs/model.md §10): any scenario keys over a grid, any metric
 //! out. The grid and one point's evaluation live here; the command line runs points in parallel,
 //! the app on threads (desktop) or Web Workers (browser). [`keys`] says which keys a sweep
 //! offers, [`table`] holds the results as they come in.

@@ -1,4 +1,4 @@
-//! The semi-active control laws (MODEL.md section 7), as pure functions of what the controller
+//! The semi-active control laws (docs/model.md §7), as pure functions of what the controller
 //! knows about each damper. A law only chooses a current: the damper's own model sets the sign
 //! of its force, which always opposes the damper's motion, so no law can make it do positive work.
 

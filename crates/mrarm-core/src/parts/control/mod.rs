@@ -1,4 +1,4 @@
-//! The mechatronic controller (MODEL.md section 7): sampled at its own rate, it reads the sensors
+//! The mechatronic controller (docs/model.md §7): sampled at its own rate, it reads the sensors
 //! (with noise, encoder quantisation and delay), applies its law and commands each damper's coil
 //! current in `[0, i_max]`; the command is held between samples (zero-order hold) and reaches the
 //! fluid through the damper's field lag.

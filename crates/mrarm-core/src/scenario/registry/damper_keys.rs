@@ -1,5 +1,5 @@
 //! The keys of a damper table (`[damper1]`, `[damper2]`, `[quarter_car.damper]`), listed once:
-//! the model, the mounting (MODEL.md section 5), each model's own parameters (section 6) and the
+//! the model, the mounting (docs/model.md §5), each model's own parameters (section 6) and the
 //! heating. Defaults are those of `[damper1]`; `table_default` in the parent module has the few
 //! that differ per table.
 

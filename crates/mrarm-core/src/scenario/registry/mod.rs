@@ -1,5 +1,5 @@
 //! The parameter registry: every scenario key once, with its unit, default, bounds, one-line doc,
-//! UI range and group (STYLE.md point 10). Validation, `mrarm keys`, docs/scenario.md, the app's
+//! UI range and group (docs/contributing.md §10). Validation, `mrarm keys`, docs/scenario.md, the app's
 //! sliders, URL parameters and the test hooks all read it.
 //!
 //! Keys of the scenario's own tables are listed in [`scenario_keys`]; the keys of a damper table
@@ -284,7 +284,7 @@ fn damper_table_mut(s: &mut Scenario, t: usize) -> &mut DamperConfig {
 }
 
 /// The defaults that differ between damper tables: damper 2 is mounted at the elbow, the two-mass
-/// oscillator's damper is a viscous one (MODEL.md sections 8 and 13).
+/// oscillator's damper is a viscous one (docs/model.md §8 and §13).
 fn table_default(table: usize, name: &str) -> Option<DefaultValue> {
     match (table, name) {
         (1, "mount_distance") => Some(DefaultValue::Num(0.15)),

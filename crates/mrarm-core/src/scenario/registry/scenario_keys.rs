@@ -1,4 +1,4 @@
-//! The keys of the scenario's own tables (MODEL.md section 11), in file order. The damper tables'
+//! The keys of the scenario's own tables (docs/model.md §11), in file order. The damper tables'
 //! keys are in `damper_keys`.
 
 use super::{names_of, Bound, DefaultValue, Info, Kind, RootEntry, Ui};
