@@ -24,6 +24,7 @@ __all__ = [
     "SimulationResult",
     "simulate",
     "keys",
+    "outputs",
     "presets",
     "sweep",
     "grid_points",
@@ -119,6 +120,13 @@ def keys() -> List[Dict[str, Any]]:
     ``choices``, ``models`` (the damper or plant models the key applies to), ``doc`` and ``ui``
     (the app's slider range)."""
     return json.loads(_core.keys())
+
+
+def outputs() -> List[Dict[str, str]]:
+    """Every output column (of the robot, ``table == "robot"``, and of the two-mass oscillator,
+    ``"quarter-car"``) and every summary metric (``"summary"``), as ``mrarm outputs --json``
+    gives them: dicts with ``table``, ``name``, ``unit`` and ``meaning``."""
+    return json.loads(_core.outputs())
 
 
 def presets() -> List[Dict[str, str]]:
@@ -257,11 +265,17 @@ def _on_dask(client, text, source, points, metrics, overrides, chunk_size):
     return values
 
 
+# the core's defaults of the analyses (the command line's), read once
+_DEFAULTS = json.loads(_core.defaults())
+_FRF = _DEFAULTS["frf"]
+_STROKE = _DEFAULTS["stroke"]
+
+
 def modes(
     scenario: Scenario,
     overrides: Optional[Mapping[str, Any]] = None,
     fixed_hull: bool = False,
-    velocity: float = 0.02,
+    velocity: float = _DEFAULTS["equivalent_velocity"],
 ) -> Dict[str, Any]:
     """Natural frequencies, damping ratios and mode shapes of the linearised system, as
     ``mrarm modes --json``; MR dampers become equivalent viscous ones at rod-speed amplitude
@@ -288,14 +302,14 @@ def modes(
 
 def frf(
     scenario: Scenario,
-    input: str = "z_A",
-    output: str = "dC_z",
-    fmin: float = 0.5,
-    fmax: float = 30.0,
-    points: int = 60,
+    input: str = _FRF["input"],
+    output: str = _FRF["output"],
+    fmin: float = _FRF["fmin"],
+    fmax: float = _FRF["fmax"],
+    points: int = _FRF["points"],
     nonlinear: bool = False,
-    amplitude: float = 0.002,
-    velocity: float = 0.02,
+    amplitude: float = _FRF["amplitude"],
+    velocity: float = _FRF["velocity"],
     overrides: Optional[Mapping[str, Any]] = None,
 ) -> Dict[str, np.ndarray]:
     """Transmissibility from ``input`` (``z_A``, ``theta``, ``road``) to ``output``, as
@@ -331,9 +345,9 @@ def damper_loop(
     model: Optional[str] = None,
     current: Optional[float] = None,
     voltage: Optional[float] = None,
-    amplitude: float = 0.015,
-    frequency: float = 2.5,
-    cycles: int = 3,
+    amplitude: float = _STROKE["amplitude"],
+    frequency: float = _STROKE["frequency"],
+    cycles: int = _STROKE["cycles"],
     scenario: Optional[Scenario] = None,
     damper: int = 1,
     overrides: Optional[Mapping[str, Any]] = None,
@@ -351,7 +365,7 @@ def damper_loop(
 
     Returns:
         ``t`` [s], ``x`` [m], ``v`` [m/s], ``F`` [N, > 0 resisting extension], ``work`` [J
-        absorbed since t = 0], ``temperature`` [degC] as arrays (400 points per cycle), and
+        absorbed since t = 0], ``temperature`` [degC] as arrays (the rig's points per cycle), and
         ``current`` [A], the current used.
     """
     text, source = (None, None) if scenario is None else _portable(scenario)

@@ -45,6 +45,10 @@ def keys() -> List[Dict[str, Any]]:
     ``key``, ``group``, ``unit``, ``kind``, ``default``, ``min``, ``max`` (``None`` where
     unbounded), ``min_open``, ``max_open``, ``choices``, ``models``, ``doc`` and ``ui``."""
 
+def outputs() -> List[Dict[str, str]]:
+    """Every output column and summary metric, as ``mrarm outputs --json``: dicts with
+    ``table`` (robot, quarter-car, summary), ``name``, ``unit`` and ``meaning``."""
+
 def presets() -> List[Dict[str, str]]:
     """The presets, as ``mrarm presets``: dicts with ``name`` and ``description``."""
 
@@ -76,7 +80,7 @@ def modes(
     scenario: Scenario,
     overrides: Optional[Mapping[str, Value]] = None,
     fixed_hull: bool = False,
-    velocity: float = 0.02,
+    velocity: float = ...,
 ) -> Dict[str, Any]:
     """The linearised system's modes, as ``mrarm modes --json``: ``coordinates`` (list of names),
     ``frequency_hz`` [Hz] and ``damping_ratio`` [-] (arrays, by frequency), ``shapes`` (array,
@@ -85,14 +89,14 @@ def modes(
 
 def frf(
     scenario: Scenario,
-    input: str = "z_A",
-    output: str = "dC_z",
-    fmin: float = 0.5,
-    fmax: float = 30.0,
-    points: int = 60,
+    input: str = ...,
+    output: str = ...,
+    fmin: float = ...,
+    fmax: float = ...,
+    points: int = ...,
     nonlinear: bool = False,
-    amplitude: float = 0.002,
-    velocity: float = 0.02,
+    amplitude: float = ...,
+    velocity: float = ...,
     overrides: Optional[Mapping[str, Value]] = None,
 ) -> Dict[str, npt.NDArray[np.float64]]:
     """Transmissibility, as ``mrarm frf``: ``input`` is ``z_A``, ``theta`` or ``road``;
@@ -104,11 +108,11 @@ def damper_loop(
     model: Optional[str] = None,
     current: Optional[float] = None,
     voltage: Optional[float] = None,
-    amplitude: float = 0.015,
-    frequency: float = 2.5,
-    cycles: int = 3,
+    amplitude: float = ...,
+    frequency: float = ...,
+    cycles: int = ...,
     scenario: Optional[Scenario] = None,
-    damper: int = 1,
+    damper: int = ...,
     overrides: Optional[Mapping[str, Value]] = None,
 ) -> Dict[str, Any]:
     """A sinusoidal stroke test of one damper, as ``mrarm damper``: ``model`` (bingham,

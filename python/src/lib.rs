@@ -238,7 +238,7 @@ fn run_points(
 
 /// Modes of the linearised system as JSON (as `mrarm modes --json`).
 #[pyfunction]
-#[pyo3(signature = (scenario, overrides=None, fixed_hull=false, velocity=0.02, source=None))]
+#[pyo3(signature = (scenario, overrides=None, fixed_hull=false, velocity=mrarm_core::analysis::linear::EQUIVALENT_VELOCITY, source=None))]
 fn modes(
     py: Python<'_>,
     scenario: &str,
@@ -350,7 +350,7 @@ fn damper_loop<'py>(
                 frequency,
                 cycles,
                 current,
-                points_per_cycle: 400,
+                ..StrokeTest::default()
             };
             test.check()?;
             let pts = checked_stroke_test(&d, &test)?;
@@ -405,6 +405,37 @@ fn keys() -> String {
     mrarm_core::scenario::registry::to_json().to_string()
 }
 
+/// The core's defaults of the analyses, as JSON: the frequency response's (`frf`: input, output,
+/// fmin, fmax, points, amplitude, velocity), the equivalent damping's rod speed
+/// (`equivalent_velocity`) and the damper rig's (`stroke`: amplitude, frequency, cycles,
+/// points_per_cycle); the package's signatures take their defaults from it.
+#[pyfunction]
+fn defaults() -> String {
+    use mrarm_core::analysis::frf::{FrfOptions, Input};
+    let f = FrfOptions::default();
+    let r = StrokeTest::default();
+    serde_json::json!({
+        "frf": {
+            "input": Input::ZA.name(),
+            "output": mrarm_core::column_names::DC_Z,
+            "fmin": f.fmin, "fmax": f.fmax, "points": f.points,
+            "amplitude": f.amplitude, "velocity": f.velocity,
+        },
+        "equivalent_velocity": mrarm_core::analysis::linear::EQUIVALENT_VELOCITY,
+        "stroke": {
+            "amplitude": r.amplitude, "frequency": r.frequency, "cycles": r.cycles,
+            "points_per_cycle": r.points_per_cycle,
+        },
+    })
+    .to_string()
+}
+
+/// Every output column and summary metric as a JSON array (as `mrarm outputs --json`).
+#[pyfunction]
+fn outputs() -> String {
+    mrarm_core::run::output_docs::to_json().to_string()
+}
+
 /// The presets: `(name, one-line description)`.
 #[pyfunction]
 fn presets() -> Vec<(String, String)> {
@@ -432,5 +463,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(identify, m)?)?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
     m.add_function(wrap_pyfunction!(keys, m)?)?;
+    m.add_function(wrap_pyfunction!(outputs, m)?)?;
+    m.add_function(wrap_pyfunction!(defaults, m)?)?;
     Ok(())
 }

@@ -32,6 +32,19 @@ def test_keys_are_the_registrys(cli):
         mrarm.simulate("default", {"terrain.height": h["max"] * 1.01})
 
 
+def test_outputs_are_the_registrys_and_name_the_runs_columns(cli):
+    outputs = mrarm.outputs()
+    assert outputs == json.loads(cli("outputs", "--json").stdout)
+    robot = [o["name"] for o in outputs if o["table"] == "robot"]
+    run = mrarm.simulate("default", {"sim.duration": 0.5})
+    # the registry lists the run's columns in their order (one station shown, F_z1)
+    stations = [c for c in run.columns if c.startswith("F_z") and c != "F_z"]
+    assert [c for c in run.columns if c not in stations[1:]] == robot
+    summary = {o["name"]: o["unit"] for o in outputs if o["table"] == "summary"}
+    assert summary["rms_dC"] == "m" and summary["coil_power"] == "W"
+    assert set(summary) - {"rms_body_acc"} <= set(run.summary)
+
+
 def assert_same_run(result, csv_path, summary_path):
     expected = read_csv(csv_path)
     assert list(result.columns) == list(expected), "column names or order differ"

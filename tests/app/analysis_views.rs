@@ -5,20 +5,13 @@
 //! gives the loops of `mrarm damper --currents` and marks the running current's field on the
 //! fluid's curve. Each recomputes when a parameter of the running setup changes.
 
-use eframe::egui;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use mrarm_app::views::analysis::View;
 use mrarm_app::MrArmApp;
-use std::process::Command;
 
-fn harness() -> Harness<'static, MrArmApp> {
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(|cc| MrArmApp::new(cc, &[]))
-}
+use crate::harness;
+use crate::support;
 
 fn open(h: &mut Harness<'_, MrArmApp>, label: &str, view: View) {
     h.run_steps(2);
@@ -37,10 +30,7 @@ fn open(h: &mut Harness<'_, MrArmApp>, label: &str, view: View) {
 
 /// Runs the binary and returns its standard output.
 fn cli(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_mrarm"))
-        .args(args)
-        .output()
-        .expect("runs mrarm");
+    let out = support::mrarm().args(args).output().expect("runs mrarm");
     assert!(out.status.success(), "mrarm {args:?}: {out:?}");
     String::from_utf8(out.stdout).expect("UTF-8")
 }
@@ -99,7 +89,7 @@ fn save_shot(h: &mut Harness<'_, MrArmApp>, name: &str) {
 
 #[test]
 fn modes_view_gives_the_cli_modes_animates_them_and_follows_a_change() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open(&mut h, "modes", View::Modes);
     let v = view_modes(&h);
     assert_same_modes(&v, &cli_modes(&["default"]), "default");
@@ -207,7 +197,7 @@ fn assert_same_frf(view: &[mrarm_core::analysis::frf::FrfPoint], cli: &[[f64; 3]
 
 #[test]
 fn frf_view_gives_the_cli_response_and_runs_stepped_sines_with_progress() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open(&mut h, "FRF", View::Frf);
     let frf = |h: &Harness<'_, MrArmApp>| {
         h.state()
@@ -369,7 +359,7 @@ fn assert_same_loops(view: &[(f64, f64, usize)], cli: &[(f64, f64, usize)], what
 
 #[test]
 fn damper_lab_gives_the_cli_loops_and_marks_the_running_field() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     // let the field settle to the running current (10 ms lag)
     h.run_steps(10);
     open(&mut h, "damper lab", View::DamperLab);
@@ -413,9 +403,8 @@ fn damper_lab_gives_the_cli_loops_and_marks_the_running_field() {
 
 #[test]
 fn the_modes_and_frf_views_follow_the_two_mass_oscillator() {
-    let mut h = harness();
-    let qc = mrarm_core::presets::find("quarter-car").expect("the preset");
-    let s = mrarm_core::Scenario::from_toml_str(qc.text, "quarter-car").expect("parses");
+    let mut h = harness::page(&[]);
+    let s = support::preset_scenario("quarter-car", &[]);
     assert!(h.state_mut().live.load(s, vec![]));
     open(&mut h, "modes", View::Modes);
     assert!(

@@ -5,29 +5,23 @@
 //! reference's pose at the live run's simulated time; the plot overlay keeps each column's
 //! extremes within a bounded number of points.
 
-use eframe::egui;
 use egui_kittest::kittest::Queryable;
-use egui_kittest::Harness;
 use mrarm_app::live::compare::{percent, MAX_REFERENCES};
 use mrarm_app::live::scene::{self, Prim};
-use mrarm_app::MrArmApp;
-use mrarm_core::{run, Model, Scenario};
+use mrarm_core::{run, Scenario};
 
-fn harness() -> Harness<'static, MrArmApp> {
-    Harness::builder()
-        .with_size(egui::vec2(1400.0, 900.0))
-        .wgpu()
-        .build_eframe(|cc| MrArmApp::new(cc, &[]))
-}
+use crate::harness;
+use crate::support;
 
 fn complete_run_of(s: &Scenario) -> mrarm_core::run::metrics::Summary {
-    let model = Model::build(s, &mrarm_core::presets::read_data).unwrap();
-    run(model, false, &mut |_| {}).unwrap().summary
+    run(support::model_of(s), false, &mut |_| {})
+        .unwrap()
+        .summary
 }
 
 #[test]
 fn a_pinned_setup_is_its_complete_run_named_by_what_differs() {
-    let mut h = harness();
+    let mut h = harness::large(&[]);
     h.run_steps(2);
     h.get_by_label("Pin this setup").click();
     h.run_steps(2);
@@ -72,7 +66,7 @@ fn a_pinned_setup_is_its_complete_run_named_by_what_differs() {
 
 #[test]
 fn the_table_compares_the_current_setup_with_each_reference_in_percent() {
-    let mut h = harness();
+    let mut h = harness::large(&[]);
     h.run_steps(1);
     assert!(h.state_mut().pin_reference());
     h.state_mut()
@@ -98,7 +92,7 @@ fn the_table_compares_the_current_setup_with_each_reference_in_percent() {
 
 #[test]
 fn at_most_three_are_pinned_and_back_to_it_restores_a_setup() {
-    let mut h = harness();
+    let mut h = harness::large(&[]);
     h.run_steps(1);
     for height in ["0.02", "0.04", "0.06"] {
         h.state_mut()
@@ -125,7 +119,7 @@ fn at_most_three_are_pinned_and_back_to_it_restores_a_setup() {
 
 #[test]
 fn the_ghost_is_the_reference_arm_at_the_live_time() {
-    let mut h = harness();
+    let mut h = harness::large(&[]);
     h.state_mut().apply_overrides(
         &["control.current1=0".into(), "control.current2=0".into()],
         "test",
@@ -157,7 +151,7 @@ fn the_ghost_is_the_reference_arm_at_the_live_time() {
 
 #[test]
 fn the_running_setups_own_reference_draws_no_ghost_over_the_live_arm() {
-    let mut h = harness();
+    let mut h = harness::large(&[]);
     assert!(h.state_mut().pin_reference());
     let t = 2.9;
     // R1 is the running setup: its arm is the live arm
@@ -190,7 +184,7 @@ fn the_running_setups_own_reference_draws_no_ghost_over_the_live_arm() {
 
 #[test]
 fn the_overlay_keeps_each_columns_extremes_in_bounded_points() {
-    let mut h = harness();
+    let mut h = harness::large(&[]);
     assert!(h.state_mut().pin_reference());
     let r = &h.state().compare.references[0];
     let f: fn(&mrarm_core::plant::Sample) -> f64 = |s| s.d_c_abs() * 1e3;

@@ -12,16 +12,9 @@ use egui_kittest::Harness;
 use mrarm_app::MrArmApp;
 use mrarm_core::analysis::design::{DesignInputs, DesignMode};
 use mrarm_core::damper::DamperKind;
-use std::process::Command;
 
-fn harness() -> Harness<'static, MrArmApp> {
-    // the page's size: 1280x800
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(|cc| MrArmApp::new(cc, &[]))
-}
+use crate::harness;
+use crate::support;
 
 fn open_designer(h: &mut Harness<'_, MrArmApp>) {
     h.run_steps(2);
@@ -32,7 +25,7 @@ fn open_designer(h: &mut Harness<'_, MrArmApp>) {
 
 /// `mrarm design ARGS --json`: its exit code and JSON.
 fn cli(args: &[&str]) -> (i32, serde_json::Value) {
-    let out = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let out = support::mrarm()
         .arg("design")
         .args(args)
         .arg("--json")
@@ -94,7 +87,7 @@ fn save_shot(h: &mut Harness<'_, MrArmApp>, name: &str) {
 
 #[test]
 fn the_view_shows_the_cli_design_and_follows_a_changed_target() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_designer(&mut h);
     // the defaults are those of `mrarm design` without flags
     assert_eq!(h.state().designer.inputs, DesignInputs::default());
@@ -155,7 +148,7 @@ fn the_view_shows_the_cli_design_and_follows_a_changed_target() {
 
 #[test]
 fn infeasible_targets_name_the_binding_constraint_as_the_cli_does() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_designer(&mut h);
     // 40 mm across cannot give 1500 N at 0.1 m/s within 40 ms and 20 N off
     h.get_by_role_and_label(Role::SpinButton, "force at full current, at least")
@@ -180,7 +173,7 @@ fn infeasible_targets_name_the_binding_constraint_as_the_cli_does() {
 
 #[test]
 fn a_bad_input_is_refused_in_the_views_words() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_designer(&mut h);
     h.get_by_role_and_label(Role::SpinButton, "force at 0 A, at most")
         .set_value_accesskit(200.0);
@@ -200,7 +193,7 @@ fn a_bad_input_is_refused_in_the_views_words() {
 
 #[test]
 fn the_rotary_mode_takes_its_own_defaults_and_matches_the_cli() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_designer(&mut h);
     h.get_by_label("rotary shear (drum on the joint)").click();
     h.run_steps(3);
@@ -226,7 +219,7 @@ fn the_rotary_mode_takes_its_own_defaults_and_matches_the_cli() {
 
 #[test]
 fn apply_fits_the_designed_damper_to_the_running_setup() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_designer(&mut h);
     h.get_by_role_and_label(Role::SpinButton, "force at full current, at least")
         .set_value_accesskit(200.0);
@@ -273,11 +266,7 @@ fn apply_fits_the_designed_damper_to_the_running_setup() {
 #[test]
 fn on_a_narrower_window_the_designer_is_one_column() {
     // 1024x700: the control panel stays, the designer's middle is too narrow for two columns
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1024.0, 700.0))
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(|cc| MrArmApp::new(cc, &[]));
+    let mut h = harness::sized(&[], egui::vec2(1024.0, 700.0), 1.0);
     open_designer(&mut h);
     h.get_by_label("r1 = 7.2 mm · h = 0.50 mm · Lg = 11.4 mm · 56 turns");
     let field = h

@@ -11,18 +11,7 @@ use egui_kittest::Harness;
 use mrarm_app::live::runner::RunState;
 use mrarm_app::MrArmApp;
 
-fn harness_sized(overrides: &[&str], size: egui::Vec2, ppp: f32) -> Harness<'static, MrArmApp> {
-    let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    Harness::builder()
-        .with_size(size)
-        .with_pixels_per_point(ppp)
-        .wgpu()
-        .build_eframe(move |cc| MrArmApp::new(cc, &o))
-}
-
-fn harness(overrides: &[&str]) -> Harness<'static, MrArmApp> {
-    harness_sized(overrides, egui::vec2(1400.0, 900.0), 1.0)
-}
+use crate::harness;
 
 /// The RGBA pixels of the rendered image's bytes `rgba` (`width` pixels wide) that lie in
 /// `region` (points, at `ppp` pixels per point).
@@ -89,7 +78,7 @@ fn type_into(
 
 #[test]
 fn app_starts_draws_the_robot_and_advances_time() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     assert!(
         h.state().wgpu_ready,
         "the custom wgpu pipeline must be installed"
@@ -110,7 +99,7 @@ fn app_starts_draws_the_robot_and_advances_time() {
 fn a_frame_shown_for_the_first_time_is_laid_out_once_with_its_metrics() {
     // egui lays a frame out again when a widget asks for it, as an `egui::Grid` does the first
     // time it is shown: on the page's first frame that was a second pass of every panel
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.ctx.memory_mut(|m| *m = Default::default());
     h.step();
     let passes = h.output().platform_output.num_completed_passes;
@@ -130,7 +119,7 @@ fn a_frame_shown_for_the_first_time_is_laid_out_once_with_its_metrics() {
 fn the_current_slider_changes_the_response() {
     // drive over the bump with the current slider at 0 and at full current
     let run = |current: f64| {
-        let mut h = harness(&[]);
+        let mut h = harness::large(&[]);
         h.get_by_role_and_label(Role::Slider, "current I [A]")
             .set_value_accesskit(current);
         h.run_steps(2);
@@ -153,7 +142,7 @@ fn the_current_slider_changes_the_response() {
 
 #[test]
 fn metrics_are_kept_at_the_end_of_a_run_and_restarted_by_a_change() {
-    let mut h = harness(&["sim.duration=4"]);
+    let mut h = harness::large(&["sim.duration=4"]);
     h.get_by_label("as fast as possible").click();
     // the run reaches 4 s and loops: the complete run's metrics stay beside the new run's
     let mut steps = 0;
@@ -215,7 +204,7 @@ fn settling_reads_not_settled_while_c_is_outside_the_band() {
 
 #[test]
 fn a_typed_value_is_committed_only_on_enter() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(2);
     let c1 = h.state().live.scenario.arm.c1;
     type_into(&mut h, "c1 [N m/rad]", "20000", &|app| {
@@ -234,7 +223,7 @@ fn a_typed_value_is_committed_only_on_enter() {
 
 #[test]
 fn a_typed_value_beyond_the_slider_but_valid_is_accepted() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(2);
     let c1 = h.state().live.scenario.arm.c1;
     type_into(&mut h, "c1 [N m/rad]", "100000", &|app| {
@@ -252,7 +241,7 @@ fn a_typed_value_beyond_the_slider_but_valid_is_accepted() {
 
 #[test]
 fn an_out_of_range_value_shows_the_range_error_and_reset_clears_it() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(5);
     let c1 = h.state().live.scenario.arm.c1;
     type_into(&mut h, "c1 [N m/rad]", "0", &|app| {
@@ -298,7 +287,7 @@ fn an_out_of_range_value_shows_the_range_error_and_reset_clears_it() {
 
 #[test]
 fn a_payload_that_tips_the_robot_is_refused_in_the_page_words() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(2);
     type_into(&mut h, "payload [kg]", "500", &|app| {
         app.live.scenario.arm.payload == 0.0
@@ -317,7 +306,7 @@ fn a_payload_that_tips_the_robot_is_refused_in_the_page_words() {
 #[test]
 fn a_robot_that_tips_over_stops_the_run_in_the_page_words() {
     // the sliders' heaviest arm: the hull pitches over about 2 s after meeting the step
-    let mut h = harness(&["arm.m_b=34.6", "arm.m_c=39.4", "arm.payload=18.6"]);
+    let mut h = harness::large(&["arm.m_b=34.6", "arm.m_c=39.4", "arm.payload=18.6"]);
     for _ in 0..40 {
         h.run_steps(1);
         if h.state().live.stopped.is_some() {
@@ -338,7 +327,7 @@ fn a_robot_that_tips_over_stops_the_run_in_the_page_words() {
 fn an_arm_that_swings_out_of_range_stops_the_run_in_the_page_words() {
     // the elbow set past the model's 1 rad at the rate of a swing: the run ends, and the page
     // names its own controls, not the scenario file's keys or the step
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(2);
     let arm = h.state().live.sim.model.layout.arm;
     let y = &mut h.state_mut().live.sim.state.y;
@@ -360,7 +349,7 @@ fn an_arm_that_swings_out_of_range_stops_the_run_in_the_page_words() {
 
 #[test]
 fn a_message_can_be_dismissed() {
-    let mut h = harness(&["nonsense=1"]);
+    let mut h = harness::large(&["nonsense=1"]);
     h.run_steps(2);
     assert!(!messages(&h).is_empty());
     h.get_by_label("dismiss").click();
@@ -370,7 +359,7 @@ fn a_message_can_be_dismissed() {
 
 #[test]
 fn a_bad_url_key_is_reported_and_skipped_while_the_good_ones_apply() {
-    let mut h = harness(&[
+    let mut h = harness::large(&[
         "terrain.height=0.04",
         "nonsense=1",
         "arm.c1=abc",
@@ -402,7 +391,7 @@ fn a_bad_url_key_is_reported_and_skipped_while_the_good_ones_apply() {
 /// it, the limit second, which one key at a time would refuse.
 #[test]
 fn url_keys_that_are_valid_only_together_apply_together() {
-    let mut h = harness(&[
+    let mut h = harness::large(&[
         "control.current1=3",
         "control.i_max=4",
         "terrain.height=0.05",
@@ -414,7 +403,7 @@ fn url_keys_that_are_valid_only_together_apply_together() {
     assert_eq!(s.terrain.height, 0.05);
     assert!(messages(&h).is_empty(), "{}", messages(&h));
     // alone, the current is refused with the limit it exceeds
-    let mut h = harness(&["control.current1=3"]);
+    let mut h = harness::large(&["control.current1=3"]);
     h.run_steps(2);
     assert_eq!(h.state().live.scenario.control.current1, 1.0);
     assert!(
@@ -426,7 +415,7 @@ fn url_keys_that_are_valid_only_together_apply_together() {
 
 #[test]
 fn current1_from_the_url_shows_both_currents_and_one_current_sets_both() {
-    let mut h = harness(&["control.current1=2"]);
+    let mut h = harness::large(&["control.current1=2"]);
     h.run_steps(2);
     assert_eq!(
         h.state().live.model().controller.initial_command(),
@@ -453,7 +442,7 @@ fn current1_from_the_url_shows_both_currents_and_one_current_sets_both() {
 
 #[test]
 fn the_end_of_a_run_offers_replay() {
-    let mut h = harness(&["sim.duration=1"]);
+    let mut h = harness::large(&["sim.duration=1"]);
     h.get_by_label("loop the drive").click();
     h.get_by_label("as fast as possible").click();
     h.run_steps(12);
@@ -470,7 +459,7 @@ fn the_end_of_a_run_offers_replay() {
 
 #[test]
 fn step_sizes_one_frame_10_ms_and_100_ms() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(3);
     h.get_by_label("Pause").click();
     h.run_steps(1);
@@ -492,7 +481,7 @@ fn step_sizes_one_frame_10_ms_and_100_ms() {
 
 #[test]
 fn a_shorter_recording_offers_to_shorten_the_duration() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(1);
     let csv: String = std::iter::once("t,z_A,theta\n".to_string())
         .chain((0..=200).map(|i| {
@@ -530,7 +519,7 @@ fn a_shorter_recording_offers_to_shorten_the_duration() {
 
 #[test]
 fn controls_match_the_model_that_runs() {
-    let mut h = harness(&["damper1.model=none", "damper2.model=viscous"]);
+    let mut h = harness::large(&["damper1.model=none", "damper2.model=viscous"]);
     h.run_steps(2);
     assert!(h
         .query_by_role_and_label(Role::Slider, "current I [A]")
@@ -540,7 +529,7 @@ fn controls_match_the_model_that_runs() {
     let plots = mrarm_app::views::plots::Plots::titles(&h.state().live);
     assert!(!plots.contains(&"coil currents"), "{plots:?}");
 
-    let mut q = harness(&["model=quarter-car"]);
+    let mut q = harness::large(&["model=quarter-car"]);
     q.run_steps(2);
     let plots = mrarm_app::views::plots::Plots::titles(&q.state().live);
     assert!(!plots.contains(&"deviations of B and C"), "{plots:?}");
@@ -604,7 +593,7 @@ fn assert_scene_shows_the_robot(h: &mut Harness<'_, MrArmApp>, ppp: f32, what: &
 #[test]
 fn the_layout_at_150_percent_zoom_keeps_the_scene() {
     // 1280x800 CSS pixels at 150 % browser zoom: 853x533 points at 1.5 pixels per point
-    let mut h = harness_sized(&[], egui::vec2(853.0, 533.0), 1.5);
+    let mut h = harness::sized(&[], egui::vec2(853.0, 533.0), 1.5);
     assert_scene_shows_the_robot(&mut h, 1.5, "150 %");
     assert!(
         !h.state().shown.controls && !h.state().shown.metrics,
@@ -622,14 +611,14 @@ fn the_layout_at_150_percent_zoom_keeps_the_scene() {
 
 #[test]
 fn the_layout_at_1024x700_shows_the_whole_robot() {
-    let mut h = harness_sized(&[], egui::vec2(1024.0, 700.0), 1.0);
+    let mut h = harness::sized(&[], egui::vec2(1024.0, 700.0), 1.0);
     assert_scene_shows_the_robot(&mut h, 1.0, "1024x700");
     assert!(h.state().shown.controls);
 }
 
 #[test]
 fn ctrl_plus_scales_the_ui() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(2);
     let before = h.ctx.zoom_factor();
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Plus);
@@ -647,7 +636,7 @@ fn ctrl_plus_scales_the_ui() {
 
 #[test]
 fn the_wheel_zooms_about_the_cursor_and_fit_frames_the_robot() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(3);
     h.get_by_label("Pause").click();
     h.run_steps(2);
@@ -683,7 +672,7 @@ fn the_wheel_zooms_about_the_cursor_and_fit_frames_the_robot() {
 
 #[test]
 fn the_plots_can_be_maximised() {
-    let mut h = harness(&[]);
+    let mut h = harness::large(&[]);
     h.run_steps(2);
     h.get_by_label("full-window plots").click();
     h.run_steps(2);

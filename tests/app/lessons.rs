@@ -4,13 +4,13 @@
 //! app a lesson's start button pins its reference and runs its setup, and its "about" button
 //! opens the equations at its section.
 
-use eframe::egui;
 use egui_kittest::kittest::Queryable;
-use egui_kittest::Harness;
 use mrarm_app::lessons::{scenario, Lesson, LESSONS};
-use mrarm_app::MrArmApp;
 use mrarm_core::run::metrics::Summary;
 use mrarm_core::{run, Model};
+
+use crate::harness;
+use crate::support;
 
 fn lesson(number: usize) -> &'static Lesson {
     &LESSONS[number - 1]
@@ -18,8 +18,9 @@ fn lesson(number: usize) -> &'static Lesson {
 
 fn summary(l: &Lesson, keys: &[&str]) -> Summary {
     let s = scenario(l, keys).unwrap_or_else(|e| panic!("{}: {e}", l.title));
-    let m = Model::build(&s, &mrarm_core::presets::read_data).unwrap();
-    run(m, false, &mut |_| {}).unwrap().summary
+    run(support::model_of(&s), false, &mut |_| {})
+        .unwrap()
+        .summary
 }
 
 fn with(l: &Lesson, extra: &[&str]) -> Summary {
@@ -182,10 +183,7 @@ fn skyhook_gives_the_two_mass_oscillator_more_comfort_than_full_damping() {
 
 #[test]
 fn a_lesson_starts_from_its_button_and_links_its_equation() {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1400.0, 900.0))
-        .wgpu()
-        .build_eframe(|cc| MrArmApp::new(cc, &[]));
+    let mut h = harness::large(&[]);
     h.run_steps(2);
     h.get_by_label("lessons").click();
     h.run_steps(2);

@@ -8,6 +8,7 @@ mod analysis_views;
 mod compare;
 mod designer_view;
 mod frames;
+mod harness;
 mod lessons;
 mod scene_recording;
 mod sweep_view;

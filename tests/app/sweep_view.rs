@@ -10,16 +10,10 @@ use egui_kittest::Harness;
 use mrarm_app::MrArmApp;
 use mrarm_core::analysis::sweep::{grid, point_metrics, point_overrides, run_points, Axis};
 use mrarm_core::presets;
-use mrarm_core::Scenario;
 use std::time::{Duration, Instant};
 
-fn harness() -> Harness<'static, MrArmApp> {
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(|cc| MrArmApp::new(cc, &[]))
-}
+use crate::harness;
+use crate::support;
 
 fn open_sweep(h: &mut Harness<'_, MrArmApp>, axes: &str) {
     h.run_steps(2);
@@ -46,10 +40,6 @@ fn run_to_end(h: &mut Harness<'_, MrArmApp>, limit: Duration) -> usize {
     frames
 }
 
-fn default_scenario() -> Scenario {
-    Scenario::from_toml_str(presets::find("default").unwrap().text, "default").unwrap()
-}
-
 fn click_at(h: &mut Harness<'_, MrArmApp>, pos: egui::Pos2) {
     h.input_mut().events.push(egui::Event::PointerMoved(pos));
     h.run_steps(1);
@@ -69,7 +59,7 @@ const AXES: &str = "terrain.height=0.02:0.06:3,control.current1=0:2:3";
 
 #[test]
 fn a_sweep_on_threads_gives_the_cores_values_and_a_click_loads_a_cell() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_sweep(&mut h, AXES);
     h.get_by_label("run sweep (9 runs)").click();
     h.run_steps(1);
@@ -85,7 +75,7 @@ fn a_sweep_on_threads_gives_the_cores_values_and_a_click_loads_a_cell() {
     assert_eq!((t.done(), t.failed(), t.len()), (9, 0, 9));
     // the core's grid, point by point, and its parallel sweep (what `mrarm sweep` runs)
     let axes: Vec<Axis> = AXES.split(',').map(|a| Axis::parse(a).unwrap()).collect();
-    let base = default_scenario();
+    let base = support::preset_scenario("default", &[]);
     let overrides: Vec<Vec<String>> = grid(&axes).iter().map(|p| point_overrides(p)).collect();
     let metrics = vec!["rms_dC".to_string()];
     let parallel = run_points(&base, &overrides, &metrics, &presets::read_data, &|| {});
@@ -149,7 +139,7 @@ fn a_sweep_on_threads_gives_the_cores_values_and_a_click_loads_a_cell() {
 
 #[test]
 fn cancel_stops_a_big_sweep_early_and_no_point_arrives_after_it() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_sweep(
         &mut h,
         "terrain.height=0.02:0.06:40,control.current1=0:2:40",
@@ -176,7 +166,7 @@ fn cancel_stops_a_big_sweep_early_and_no_point_arrives_after_it() {
 
 #[test]
 fn a_bad_range_is_refused_with_the_key_and_its_range() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_sweep(&mut h, "terrain.height=-0.02:0.06:3");
     h.get_by_label("run sweep (3 runs)").click();
     h.run_steps(2);
@@ -190,7 +180,7 @@ fn a_bad_range_is_refused_with_the_key_and_its_range() {
 
 #[test]
 fn a_malformed_axis_is_named_in_the_page_s_words() {
-    let mut h = harness();
+    let mut h = harness::page(&[]);
     open_sweep(&mut h, "terrain.height=0.02:0.06:3");
     h.state_mut()
         .sweep

@@ -6,6 +6,8 @@
 use mrarm_app::live::pace::{Limit, CPU_SHARE, MAX_FRAME_DT};
 use mrarm_app::live::runner::LiveSim;
 
+use crate::harness;
+
 /// A clock that costs nothing: the computation takes no wall-clock time.
 fn free_clock() -> impl FnMut() -> f64 {
     || 0.0
@@ -159,11 +161,12 @@ fn a_looping_run_wraps_within_one_frame_and_keeps_the_pace() {
 fn the_app_at_five_frames_per_second_runs_at_real_time() {
     // the whole app, frames 0.2 s apart: the simulated time follows the wall clock (before, the
     // frame interval was cut to 0.1 s and the run went at half speed)
-    let mut h = egui_kittest::Harness::builder()
-        .with_size(eframe::egui::vec2(1280.0, 800.0))
-        .with_step_dt(0.2)
-        .wgpu()
-        .build_eframe(|cc| mrarm_app::MrArmApp::new(cc, &[]));
+    let mut h = harness::build(
+        egui_kittest::Harness::builder()
+            .with_size(eframe::egui::vec2(1280.0, 800.0))
+            .with_step_dt(0.2),
+        &[],
+    );
     h.run_steps(15);
     // the harness's clock (egui may run more than one pass per step)
     let wall = h.ctx.input(|i| i.time);

@@ -6,21 +6,12 @@
 
 use eframe::egui;
 use egui_kittest::kittest::Queryable;
-use egui_kittest::Harness;
 use mrarm_app::live::runner::RunState;
-use mrarm_app::MrArmApp;
 use mrarm_core::scenario::link::parse_query;
 use mrarm_core::scenario::query::apply_query;
-use std::process::Command;
 
-fn harness(overrides: &[&str]) -> Harness<'static, MrArmApp> {
-    let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(move |cc| MrArmApp::new(cc, &o))
-}
+use crate::harness;
+use crate::support;
 
 fn tmp(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("mrarm-workbench-{}", std::process::id()));
@@ -30,7 +21,7 @@ fn tmp(name: &str) -> std::path::PathBuf {
 
 #[test]
 fn space_pauses_and_plays_arrow_steps_r_resets_question_mark_shows_the_help_and_p_pins() {
-    let mut h = harness(&[]);
+    let mut h = harness::page(&[]);
     h.run_steps(3);
     assert_eq!(h.state().live.run_state(), RunState::Running);
     h.key_press(egui::Key::Space);
@@ -71,7 +62,7 @@ fn space_pauses_and_plays_arrow_steps_r_resets_question_mark_shows_the_help_and_
 
 #[test]
 fn a_shortcut_key_typed_into_a_field_stays_in_the_field() {
-    let mut h = harness(&[]);
+    let mut h = harness::page(&[]);
     h.run_steps(3);
     // focus the desktop's path field and type a space and an r
     h.get_by_role(egui::accesskit::Role::TextInput).click();
@@ -89,7 +80,7 @@ fn a_shortcut_key_typed_into_a_field_stays_in_the_field() {
 
 #[test]
 fn the_copied_link_applied_to_the_preset_gives_the_running_setup() {
-    let mut h = harness(&[]);
+    let mut h = harness::page(&[]);
     h.run_steps(2);
     h.state_mut().apply_overrides(
         &[
@@ -120,7 +111,7 @@ fn the_copied_link_applied_to_the_preset_gives_the_running_setup() {
 /// `mrarm simulate default --out CSV --summary JSON`'s two files.
 fn cli_files() -> (String, String) {
     let (csv, json) = (tmp("cli.csv"), tmp("cli.json"));
-    let ok = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let ok = support::mrarm()
         .args(["simulate", "default", "--out"])
         .arg(&csv)
         .arg("--summary")
@@ -138,7 +129,7 @@ fn cli_files() -> (String, String) {
 #[test]
 fn export_writes_the_command_lines_csv_and_summary() {
     let (cli_csv, cli_json) = cli_files();
-    let mut h = harness(&[]);
+    let mut h = harness::page(&[]);
     h.run_steps(2);
     // the run in progress is half way: the export still holds the whole run from t = 0
     h.state_mut().live.advance(3.0);
@@ -170,7 +161,7 @@ fn export_writes_the_command_lines_csv_and_summary() {
 
 #[test]
 fn a_road_csv_is_imported_and_driven_over() {
-    let mut h = harness(&[]);
+    let mut h = harness::page(&[]);
     h.run_steps(2);
     // a 4 cm ramp up and down between x = 1 m and x = 2 m
     let mut road = String::from("x,z\n");
@@ -215,7 +206,7 @@ fn a_road_csv_is_imported_and_driven_over() {
 
 #[test]
 fn every_plot_shows_several_y_tick_values_and_any_column_can_be_added() {
-    let mut h = harness(&[]);
+    let mut h = harness::page(&[]);
     h.run_steps(2);
     h.state_mut().live.advance(3.5);
     h.run_steps(3);
@@ -260,7 +251,7 @@ fn every_plot_shows_several_y_tick_values_and_any_column_can_be_added() {
 
 #[test]
 fn the_ui_state_is_remembered_between_visits() {
-    let mut h = harness(&[]);
+    let mut h = harness::page(&[]);
     h.run_steps(2);
     h.get_by_label("A+").click();
     h.run_steps(2);
@@ -277,7 +268,7 @@ fn the_ui_state_is_remembered_between_visits() {
     let zoom = ctx.zoom_factor();
     assert!(zoom > 1.0, "A+ scales up: {zoom}");
 
-    let mut again = harness(&[]);
+    let mut again = harness::page(&[]);
     again.run_steps(1);
     let ctx2 = again.ctx.clone();
     again.state_mut().restore(&ctx2, &json, true);
@@ -297,7 +288,7 @@ fn the_ui_state_is_remembered_between_visits() {
     assert_eq!(app.compare.references[0].summary.rms_d_c, pinned);
 
     // with a link's query the setup is not restored (the link wins)
-    let mut linked = harness(&[]);
+    let mut linked = harness::page(&[]);
     linked.run_steps(1);
     let ctx3 = linked.ctx.clone();
     linked.state_mut().restore(&ctx3, &json, false);

@@ -2,13 +2,12 @@
 //! section 12, overrides, the damper rig, and errors on bad input.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+
+use crate::support;
 
 fn mrarm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrarm"))
-        .args(args)
-        .output()
-        .expect("runs")
+    support::mrarm().args(args).output().expect("runs")
 }
 
 fn tmp(name: &str) -> PathBuf {
@@ -271,7 +270,7 @@ fn help_everywhere() {
 #[cfg(feature = "app")]
 #[test]
 fn bare_mrarm_without_a_display_explains_itself() {
-    let out = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let out = support::mrarm()
         .env_remove("DISPLAY")
         .env_remove("WAYLAND_DISPLAY")
         .output()

@@ -4,10 +4,12 @@
 //! spoiled in the middle; comment lines before the data count in the line numbers.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+
+use crate::support;
 
 fn mrarm(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    support::mrarm()
         .current_dir(dir)
         .args(args)
         .output()
@@ -188,7 +190,7 @@ fn an_identify_input_malformed_halfway() {
 #[test]
 fn a_scenario_malformed_halfway() {
     let dir = temp_dir("toml");
-    let good = mrarm_core::presets::find("default").unwrap().text;
+    let good = support::preset_text("default");
     let lines: Vec<&str> = good.lines().collect();
     // the first `key = value` line past the middle of the preset
     let n = (lines.len() / 2..lines.len())

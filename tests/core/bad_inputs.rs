@@ -3,7 +3,6 @@
 use crate::support as common;
 
 use common::preset_model;
-use mrarm_core::presets;
 use mrarm_core::{Model, Scenario, SimError};
 
 fn err_of(text: &str, overrides: &[&str], files: &[(&str, &str)]) -> String {
@@ -28,7 +27,7 @@ fn err_of(text: &str, overrides: &[&str], files: &[(&str, &str)]) -> String {
 }
 
 fn default_with(overrides: &[&str]) -> String {
-    err_of(presets::find("default").unwrap().text, overrides, &[])
+    err_of(common::preset_text("default"), overrides, &[])
 }
 
 /// The message names `key` with exactly `value` as the rejected value.
@@ -230,15 +229,15 @@ fn a_step_beyond_the_stability_limit_is_refused() {
 fn a_diverging_run_stops_with_a_clear_error() {
     // a Bouc-Wen damper with a hundred times the published gamma and beta: in motion its
     // evolutionary variable is far too stiff for a fixed 1 ms step (the automatic step follows it)
-    let p = presets::find("default").unwrap();
-    let o = vec![
-        "sim.dt=0.001".to_string(),
-        "damper1.model=bouc-wen".to_string(),
-        "damper1.gamma=3.63e8".to_string(),
-        "damper1.beta=3.63e8".to_string(),
-    ];
-    let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();
-    let model = Model::build(&s, &presets::read_data).unwrap();
+    let model = preset_model(
+        "default",
+        &[
+            "sim.dt=0.001",
+            "damper1.model=bouc-wen",
+            "damper1.gamma=3.63e8",
+            "damper1.beta=3.63e8",
+        ],
+    );
     let e = mrarm_core::run(model, false, &mut |_| {}).unwrap_err();
     assert!(matches!(e, SimError::Diverged { .. }), "{e}");
     assert_names(&e.to_string(), &["diverged at t =", "sim.dt"]);
@@ -248,16 +247,8 @@ fn a_diverging_run_stops_with_a_clear_error() {
 fn a_robot_that_tips_over_ends_with_its_own_error() {
     // the sliders' heaviest arm (92 kg at B and C) pitches the hull over after the step; the
     // default arm (the same step) stays within a few degrees
-    let p = presets::find("default").unwrap();
-    let heavy = ["arm.m_b=34.6", "arm.m_c=39.4", "arm.payload=18.6"].map(String::from);
-    let run = |o: &[String]| {
-        let s = Scenario::from_toml_with_overrides(p.text, "default", o).unwrap();
-        mrarm_core::run(
-            Model::build(&s, &presets::read_data).unwrap(),
-            true,
-            &mut |_| {},
-        )
-    };
+    let heavy = ["arm.m_b=34.6", "arm.m_c=39.4", "arm.payload=18.6"];
+    let run = |o: &[&str]| mrarm_core::run(preset_model("default", o), true, &mut |_| {});
     let e = run(&heavy).unwrap_err();
     let SimError::TippedOver { t, pitch, limit } = e else {
         panic!("not a tip-over: {e}");
@@ -329,16 +320,7 @@ fn too_many_steps_are_refused_before_running() {
 
 #[test]
 fn a_run_that_would_keep_too_many_samples_is_refused() {
-    let model = mrarm_core::Model::build(
-        &Scenario::from_toml_with_overrides(
-            presets::find("default").unwrap().text,
-            "default",
-            &["sim.duration=600".into(), "sim.output_rate=10000".into()],
-        )
-        .unwrap(),
-        &presets::read_data,
-    )
-    .unwrap();
+    let model = preset_model("default", &["sim.duration=600", "sim.output_rate=10000"]);
     let e = mrarm_core::run(model, true, &mut |_| {})
         .unwrap_err()
         .to_string();

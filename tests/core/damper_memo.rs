@@ -10,14 +10,6 @@ use mrarm_core::damper::fluid::{Fluid, YieldMemo};
 use mrarm_core::damper::thermal::{Thermal, ViscosityMemo, ANCHOR_SPACING};
 use mrarm_core::damper::{Damper, DamperMemo, DAMPER_SLOTS};
 use mrarm_core::numerics::math::Libm;
-use mrarm_core::presets;
-use mrarm_core::{Model, Scenario};
-
-fn load_model(overrides: &[String]) -> Model {
-    let text = presets::find("default").unwrap().text;
-    let s = Scenario::from_toml_with_overrides(text, "default", overrides).unwrap();
-    Model::build(&s, &presets::read_data).unwrap()
-}
 
 /// Temperatures from -40 to 200 degC, on and between the anchors.
 fn temperatures() -> impl Iterator<Item = f64> {
@@ -131,12 +123,12 @@ fn a_run_with_memos_equals_fresh_evaluations_of_its_states() {
     for overrides in [
         vec![],
         vec![
-            "control.current1=2".to_string(),
-            "control.current2=2".to_string(),
-            "damper1.heat_capacity=5".to_string(),
+            "control.current1=2",
+            "control.current2=2",
+            "damper1.heat_capacity=5",
         ],
     ] {
-        let mut model = load_model(&overrides);
+        let mut model = common::preset_model("default", &overrides);
         model.scenario.sim.duration = 4.0;
         let times: Vec<f64> = (1..=8).map(|k| 0.5 * k as f64).collect();
         let run = stops(&model, &times);

@@ -14,10 +14,8 @@ use mrarm_core::damper::{
     Damper, DamperKind, DamperModel, DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE,
 };
 use mrarm_core::plant::{rhs, Probe};
-use mrarm_core::presets;
 use mrarm_core::state::MAX_STATES;
 use mrarm_core::{Model, Scenario, SimError};
-use std::process::Command;
 
 fn designed(inputs: &DesignInputs) -> Design {
     match design(inputs).expect("valid inputs").outcome {
@@ -393,8 +391,7 @@ fn magnetic_circuit_reduces_to_the_gap_for_ideal_steel() {
 
 #[test]
 fn the_designed_dampers_preset_is_what_the_designer_gives() {
-    let p = presets::find("designed-dampers").expect("registered");
-    let s = Scenario::from_toml_str(p.text, "designed-dampers").unwrap();
+    let s = common::preset_scenario("designed-dampers", &[]);
     let d1 = designed(&DesignInputs::default());
     let d2 = designed(&DesignInputs {
         damper: 2,
@@ -432,7 +429,7 @@ fn the_command_line_gives_the_cores_design() {
     let dir = std::env::temp_dir().join(format!("mrarm-design-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("damper1.toml");
-    let run = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let run = common::mrarm()
         .args(["design", "--on-force", "200", "--off-force", "25", "--out"])
         .arg(&out)
         .output()
@@ -452,7 +449,7 @@ fn the_command_line_gives_the_cores_design() {
     assert_eq!(std::fs::read_to_string(&out).unwrap(), core.table);
     // the table on the rig of `mrarm damper`: the peak of the loop at full current, at the
     // design speed (A = 0.01 m, f = 0.1 / (2 pi 0.01) Hz), is the target within 2 %
-    let rig = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let rig = common::mrarm()
         .args(["damper", "--scenario"])
         .arg(&out)
         .args(["--current", "2", "--amplitude", "0.01", "--frequency"])
@@ -477,7 +474,7 @@ fn the_command_line_gives_the_cores_design() {
         .unwrap();
     assert!((peak / 200.0 - 1.0).abs() <= 0.02, "{line}");
     // infeasible targets: status 3 and the binding constraint on stderr
-    let bad = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let bad = common::mrarm()
         .args(["design", "--response-max", "0.002"])
         .output()
         .unwrap();
@@ -486,7 +483,7 @@ fn the_command_line_gives_the_cores_design() {
         .unwrap()
         .contains("coil time constant binds"));
     // bad input: the flag is named
-    let bad = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let bad = common::mrarm()
         .args(["design", "--on-force", "-3"])
         .output()
         .unwrap();

@@ -2,22 +2,24 @@
 //! geometric filtering, the stepped sines see the road through the wheel's envelope. Below the
 //! bridging amplitude `1 / (r k^2)` they agree; above it the wheel bridges the troughs.
 
+use crate::support as common;
 use mrarm_core::analysis::frf::{linear_frf, nonlinear_frf, Input};
 use mrarm_core::presets;
 use mrarm_core::Scenario;
 
 fn quarter_car(radius: f64) -> Scenario {
-    let o: Vec<String> = [
-        "quarter_car.damper.model=viscous".to_string(),
-        "quarter_car.damper.damping=1000".to_string(),
-        "quarter_car.damper.viscosity_temperature_coefficient=0".to_string(),
-        "control.law=constant".to_string(),
-        "terrain.profile=flat".to_string(),
-        format!("quarter_car.wheel_radius={radius}"),
-    ]
-    .to_vec();
-    Scenario::from_toml_with_overrides(presets::find("quarter-car").unwrap().text, "qc", &o)
-        .unwrap()
+    let wheel = format!("quarter_car.wheel_radius={radius}");
+    common::preset_scenario(
+        "quarter-car",
+        &[
+            "quarter_car.damper.model=viscous",
+            "quarter_car.damper.damping=1000",
+            "quarter_car.damper.viscosity_temperature_coefficient=0",
+            "control.law=constant",
+            "terrain.profile=flat",
+            &wheel,
+        ],
+    )
 }
 
 #[test]

@@ -1,18 +1,13 @@
 //! `frf` refuses an input or an output that the scenario's model does not have, naming it, the
 //! model and what the model has, instead of printing a meaningless table.
 
+use crate::support as common;
 use mrarm_core::analysis::frf::{linear_frf, nonlinear_frf, Input};
 use mrarm_core::presets;
-use mrarm_core::Scenario;
-use std::process::Command;
-
-fn preset(name: &str) -> Scenario {
-    Scenario::from_toml_str(presets::find(name).unwrap().text, name).unwrap()
-}
 
 #[test]
 fn the_two_mass_oscillator_has_no_hinge_inputs() {
-    let s = preset("quarter-car");
+    let s = common::preset_scenario("quarter-car", &[]);
     for input in [Input::ZA, Input::Theta] {
         for e in [
             linear_frf(&s, input, "z_s", &[1.0, 2.0], 0.02, &presets::read_data).unwrap_err(),
@@ -42,7 +37,7 @@ fn the_two_mass_oscillator_has_no_hinge_inputs() {
 
 #[test]
 fn outputs_of_another_model_or_of_the_still_hull_are_refused() {
-    let qc = preset("quarter-car");
+    let qc = common::preset_scenario("quarter-car", &[]);
     let m = linear_frf(
         &qc,
         Input::Road,
@@ -57,7 +52,7 @@ fn outputs_of_another_model_or_of_the_still_hull_are_refused() {
         m.contains("dC_z") && m.contains("quarter-car model") && m.contains("z_s, z_u"),
         "{m}"
     );
-    let robot = preset("default");
+    let robot = common::preset_scenario("default", &[]);
     let m = linear_frf(
         &robot,
         Input::Road,
@@ -101,7 +96,7 @@ fn outputs_of_another_model_or_of_the_still_hull_are_refused() {
 
 #[test]
 fn the_command_prints_no_table_for_a_missing_input() {
-    let out = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let out = common::mrarm()
         .args(["frf", "quarter-car", "--input", "z_A", "--output", "z_s"])
         .output()
         .unwrap();

@@ -5,7 +5,7 @@
 
 use crate::support as common;
 use mrarm_core::run::run;
-use mrarm_core::{Model, Scenario};
+use mrarm_core::Model;
 
 fn replay_error(coupling: &str, rate: &str) -> (f64, f64) {
     let o = [
@@ -18,14 +18,15 @@ fn replay_error(coupling: &str, rate: &str) -> (f64, f64) {
     for s in &chassis.samples {
         csv.push_str(&format!("{},{},{}\n", s.t, s.z_a, s.theta));
     }
-    let p = mrarm_core::presets::find("default").unwrap();
     // the recorded motion drives the arm; the arm cannot push back on a recording
-    let o = vec![
-        "sim.coupling=\"one-way\"".to_string(),
-        format!("sim.output_rate={rate}"),
-        "chassis.motion=\"imu.csv\"".to_string(),
-    ];
-    let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();
+    let s = common::preset_scenario(
+        "default",
+        &[
+            "sim.coupling=\"one-way\"",
+            &format!("sim.output_rate={rate}"),
+            "chassis.motion=\"imu.csv\"",
+        ],
+    );
     let model = Model::build(&s, &|_| Ok(csv.clone())).unwrap();
     let replay = run(model, true, &mut |_| {}).unwrap();
     // the reconstructed x_A is the chassis run's, measured from where the level hinge starts

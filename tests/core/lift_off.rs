@@ -6,7 +6,7 @@
 use crate::support as common;
 use mrarm_core::parts::arm::G;
 use mrarm_core::run::run;
-use mrarm_core::{Model, Scenario};
+use mrarm_core::Model;
 
 /// A heavy payload on a long arm: the CG of hull and arm ends up at about x = 0.3 m, forward of
 /// the 0.22 m up to which all five stations (at -0.44 .. 0.44 m) stay loaded.
@@ -93,17 +93,15 @@ fn a_robot_on_lifted_stations_stands_still_and_then_rides_the_step() {
 
 #[test]
 fn a_centre_of_gravity_beyond_the_front_station_is_a_tip_over() {
-    let p = mrarm_core::presets::find("default").unwrap();
-    let o: Vec<String> = [
-        "arm.payload=60",
-        "arm.l1=1.2",
-        "chassis.hinge=[0.44, 0.20]",
-        "arm.alpha1_deg=10",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();
+    let s = common::preset_scenario(
+        "default",
+        &[
+            "arm.payload=60",
+            "arm.l1=1.2",
+            "chassis.hinge=[0.44, 0.20]",
+            "arm.alpha1_deg=10",
+        ],
+    );
     let e = Model::build(&s, &mrarm_core::presets::read_data)
         .unwrap_err()
         .to_string();

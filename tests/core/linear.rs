@@ -1,19 +1,15 @@
 //! Linear analysis: modes against closed-form eigenvalues, transmissibility against the
 //! quarter car's closed form, stepped-sine runs against the linear response.
 
+use crate::support::preset_scenario;
 use mrarm_core::analysis::linear::{linear_model, linearize, modes};
 use mrarm_core::parts::arm::G;
 use mrarm_core::presets;
 use mrarm_core::Scenario;
 
-fn scenario(preset: &str, o: &[&str]) -> Scenario {
-    let o: Vec<String> = o.iter().map(|s| s.to_string()).collect();
-    Scenario::from_toml_with_overrides(presets::find(preset).unwrap().text, preset, &o).unwrap()
-}
-
 #[test]
 fn arm_modes_match_the_closed_form_eigenvalues() {
-    let s = scenario(
+    let s = preset_scenario(
         "default",
         &[
             "damper1.model=none",
@@ -75,7 +71,7 @@ fn arm_matrices(s: &Scenario) -> ([f64; 3], [f64; 3]) {
 fn joint_damping_gives_the_modal_damping_ratio() {
     // light joint damping B = diag(b1, b2): each mode's damping ratio is, to first order,
     // zeta = phi' B phi / (2 w phi' M phi) with phi the undamped mode shape
-    let s = scenario("default", &["damper1.model=none", "damper2.model=none"]);
+    let s = preset_scenario("default", &["damper1.model=none", "damper2.model=none"]);
     let model = linear_model(&s, 0.02, true, &presets::read_data).unwrap();
     let found = modes(&linearize(&model).unwrap()).unwrap();
     assert_eq!(found.len(), 2);
@@ -102,14 +98,14 @@ fn joint_damping_gives_the_modal_damping_ratio() {
     }
     // stiffer MR dampers (more current) damp more
     let on = linear_model(
-        &scenario("default", &["control.current1=2", "control.current2=2"]),
+        &preset_scenario("default", &["control.current1=2", "control.current2=2"]),
         0.05,
         true,
         &presets::read_data,
     )
     .unwrap();
     let off = linear_model(
-        &scenario("default", &["control.current1=0", "control.current2=0"]),
+        &preset_scenario("default", &["control.current1=0", "control.current2=0"]),
         0.05,
         true,
         &presets::read_data,
@@ -133,7 +129,7 @@ const LINEAR_QC: &[&str] = &[
 fn quarter_car_transmissibility_matches_the_closed_form() {
     use mrarm_core::analysis::frf::{linear_frf, Input};
     use mrarm_core::parts::oscillator::QuarterCarModel;
-    let s = scenario("quarter-car", LINEAR_QC);
+    let s = preset_scenario("quarter-car", LINEAR_QC);
     let qc = QuarterCarModel::from_config(&s.quarter_car);
     let fs: Vec<f64> = (0..40).map(|k| 0.3 * 1.12f64.powi(k)).collect();
     let got = linear_frf(&s, Input::Road, "z_s", &fs, 0.02, &presets::read_data).unwrap();
@@ -161,9 +157,13 @@ fn stepped_sines_of_linear_scenarios_match_the_linear_response() {
     use mrarm_core::analysis::frf::{linear_frf, nonlinear_frf, Input};
     let fs = [1.5, 4.0, 9.0];
     let cases: Vec<(Scenario, Input, &str)> = vec![
-        (scenario("quarter-car", LINEAR_QC), Input::Road, "z_s"),
         (
-            scenario(
+            preset_scenario("quarter-car", LINEAR_QC),
+            Input::Road,
+            "z_s",
+        ),
+        (
+            preset_scenario(
                 "default",
                 &[
                     // stiff joints: their modes decay within the stepped sine's settling time
@@ -179,7 +179,7 @@ fn stepped_sines_of_linear_scenarios_match_the_linear_response() {
             "dC_z",
         ),
         (
-            scenario(
+            preset_scenario(
                 "default",
                 &[
                     "arm.c1=10000",
@@ -218,7 +218,7 @@ fn stepped_sines_of_linear_scenarios_match_the_linear_response() {
 
 #[test]
 fn a_degenerate_bouc_wen_damper_is_an_error_not_a_hang() {
-    let s = scenario(
+    let s = preset_scenario(
         "default",
         &[
             "damper1.model=bouc-wen",
@@ -242,7 +242,7 @@ fn a_degenerate_bouc_wen_damper_is_an_error_not_a_hang() {
 #[test]
 fn complex_mode_shapes_are_eigenvectors() {
     use nalgebra::Complex;
-    let s = scenario("default", &[]);
+    let s = preset_scenario("default", &[]);
     let model = linear_model(&s, 0.02, false, &presets::read_data).unwrap();
     let lin = linearize(&model).unwrap();
     let n = lin.pos.len();

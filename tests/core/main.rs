@@ -26,6 +26,8 @@ mod lift_off;
 mod linear;
 mod long_step;
 mod module_graph;
+mod outputs;
+mod plant_split;
 mod portable_math;
 mod prescribed;
 mod preyield;

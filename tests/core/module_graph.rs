@@ -11,7 +11,10 @@ use std::path::{Path, PathBuf};
 
 /// The core's layers, lowest first (docs/architecture.md, "The core's layers").
 const CORE_LAYERS: &[(&str, &[&str])] = &[
-    ("foundation", &["error", "budget", "numerics"]),
+    (
+        "foundation",
+        &["error", "budget", "column_names", "numerics"],
+    ),
     ("components", &["damper", "state"]),
     ("scenario", &["scenario", "presets"]),
     ("leaf models", &["road", "parts"]),

@@ -3,7 +3,7 @@
 
 use crate::support as common;
 use mrarm_core::run::run;
-use mrarm_core::{Model, Scenario};
+use mrarm_core::Model;
 
 #[test]
 fn prescribed_motion_reproduces_the_chassis_runs_arm_response() {
@@ -17,13 +17,14 @@ fn prescribed_motion_reproduces_the_chassis_runs_arm_response() {
     for s in &chassis.samples {
         csv.push_str(&format!("{},{},{},{}\n", s.t, s.z_a, s.theta, s.x_a));
     }
-    let p = mrarm_core::presets::find("default").unwrap();
-    let o = vec![
-        "chassis.motion=\"recorded.csv\"".to_string(),
-        "sim.coupling=one-way".to_string(),
-        "sim.output_rate=2000".to_string(),
-    ];
-    let s = Scenario::from_toml_with_overrides(p.text, "default", &o).unwrap();
+    let s = common::preset_scenario(
+        "default",
+        &[
+            "chassis.motion=\"recorded.csv\"",
+            "sim.coupling=one-way",
+            "sim.output_rate=2000",
+        ],
+    );
     let model = Model::build(&s, &|_| Ok(csv.clone())).unwrap();
     let replay = run(model, true, &mut |_| {}).unwrap();
     assert_eq!(chassis.samples.len(), replay.samples.len());

@@ -4,6 +4,7 @@
 //! the model's range where a step half as long ends it at the same instant (the physics, not the
 //! integrator); none may diverge numerically or panic.
 
+use crate::support as common;
 use mrarm_core::damper::DamperModel;
 use mrarm_core::presets;
 use mrarm_core::scenario::registry;
@@ -20,7 +21,7 @@ proptest! {
         law in 0usize..6,
         two_way in any::<bool>(),
     ) {
-        let mut s: Scenario = Scenario::from_toml_str(presets::find("default").unwrap().text, "default").unwrap();
+        let mut s: Scenario = common::preset_scenario("default", &[]);
         s.sim.duration = 1.0;
         s.sim.coupling = Some(if two_way { Coupling::TwoWay } else { Coupling::OneWay });
         s.control.law = Law::ALL[law];
@@ -61,7 +62,7 @@ proptest! {
             Err(SimError::ArmOutOfRange { t, joint, .. }) => {
                 let mut finer = s.clone();
                 finer.sim.dt = Some(dt / 2.0);
-                let again = mrarm_core::run(Model::build(&finer, &presets::read_data).unwrap(), false, &mut |_| {});
+                let again = mrarm_core::run(common::model_of(&finer), false, &mut |_| {});
                 let same = matches!(&again, Err(SimError::ArmOutOfRange { t: t2, joint: j2, .. })
                     if *j2 == joint && (t2 - t).abs() <= 1e-3 * t.max(1.0));
                 prop_assert!(same, "{described}: joint q{joint} out of range at t = {t} s, at half the step: {again:?}");

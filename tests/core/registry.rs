@@ -248,7 +248,12 @@ fn the_oscillator_refuses_the_chassis_keys_it_no_longer_reads() {
 
 #[test]
 fn no_key_is_spelled_outside_the_registry() {
-    let mut files = vec![std::path::PathBuf::from("src")];
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files: Vec<std::path::PathBuf> = ["src", "crates", "python/src"]
+        .iter()
+        .map(|d| root.join(d))
+        .collect();
+    let mut scanned = 0;
     let mut found = Vec::new();
     while let Some(p) = files.pop() {
         if p.is_dir() {
@@ -260,6 +265,7 @@ fn no_key_is_spelled_outside_the_registry() {
             }
         } else if p.extension().is_some_and(|x| x == "rs") {
             let text = std::fs::read_to_string(&p).unwrap();
+            scanned += 1;
             for k in registry::all().iter().filter(|k| k.key.contains('.')) {
                 if text.contains(&format!("\"{}\"", k.key)) {
                     found.push(format!("{} in {}", k.key, p.display()));
@@ -271,6 +277,7 @@ fn no_key_is_spelled_outside_the_registry() {
         found.is_empty(),
         "keys spelled outside the registry: {found:?}"
     );
+    assert!(scanned > 100, "only {scanned} sources found");
 }
 
 #[test]

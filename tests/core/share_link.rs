@@ -2,22 +2,14 @@
 //! decoded and applied to the preset with the core's `apply_query` (what the page does when the
 //! link is opened), gives the identical scenario back.
 
+use crate::support as common;
 use mrarm_core::presets;
 use mrarm_core::scenario::link::{link, parse_query, percent_encode, query_string};
 use mrarm_core::scenario::query::apply_query;
 use mrarm_core::Scenario;
 
 fn default() -> Scenario {
-    Scenario::from_toml_str(presets::find("default").unwrap().text, "default").unwrap()
-}
-
-fn build(s: &Scenario) -> mrarm_core::Model {
-    mrarm_core::Model::build(s, &presets::read_data).unwrap()
-}
-
-fn changed(overrides: &[&str]) -> Scenario {
-    let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    default().with_overrides(&o).unwrap()
+    common::preset_scenario("default", &[])
 }
 
 /// Builds the link, decodes its query string as a browser would and applies it to the preset.
@@ -32,14 +24,17 @@ fn opened(s: &Scenario) -> (Scenario, String) {
 
 #[test]
 fn a_changed_scenario_round_trips_through_its_link() {
-    let s = changed(&[
-        "terrain.height=0.043",
-        "arm.c1=8123.5",
-        "control.current1=1.7",
-        "control.current2=0.3",
-        "sim.duration=6.5",
-        "arm.m_c=5.25",
-    ]);
+    let s = common::preset_scenario(
+        "default",
+        &[
+            "terrain.height=0.043",
+            "arm.c1=8123.5",
+            "control.current1=1.7",
+            "control.current2=0.3",
+            "sim.duration=6.5",
+            "arm.m_c=5.25",
+        ],
+    );
     let (back, q) = opened(&s);
     assert_eq!(back, s, "{q}");
     for k in ["terrain.height=0.043", "arm.c1=8123.5", "sim.duration=6.5"] {
@@ -53,7 +48,7 @@ fn a_changed_scenario_round_trips_through_its_link() {
 fn a_changed_damper_model_comes_before_its_parameters() {
     // the bouc-wen table's keys are refused while the table is still bingham: the link must put
     // the model first whatever the TOML order
-    let mut s = changed(&["damper1.model=bouc-wen"]);
+    let mut s = common::preset_scenario("default", &["damper1.model=bouc-wen"]);
     s = s
         .with_overrides(&["damper1.alpha_a=12345.0".into()])
         .unwrap();
@@ -77,8 +72,9 @@ fn every_preset_is_reachable_from_the_default_by_a_link_that_runs_the_same() {
             let mut want = s.clone();
             want.sim.coupling = Some(s.sim.coupling_for(s.chassis.motion.is_some()));
             assert_eq!(back.scenario, want, "preset {}: {}", p.name, l.query());
-            let a = mrarm_core::run::run(build(&back.scenario), false, &mut |_| {}).unwrap();
-            let b = mrarm_core::run::run(build(&s), false, &mut |_| {}).unwrap();
+            let a =
+                mrarm_core::run::run(common::model_of(&back.scenario), false, &mut |_| {}).unwrap();
+            let b = mrarm_core::run::run(common::model_of(&s), false, &mut |_| {}).unwrap();
             assert_eq!(
                 a.summary, b.summary,
                 "preset {}: the link's run differs",

@@ -2,7 +2,6 @@
 
 use crate::support as common;
 use mrarm_core::analysis::sweep::{grid, metric, run_point, Axis};
-use std::process::Command;
 
 #[test]
 fn axis_parses_and_grid_varies_the_last_key_fastest() {
@@ -28,7 +27,7 @@ fn axis_parses_and_grid_varies_the_last_key_fastest() {
 #[test]
 fn sweep_results_equal_single_runs() {
     let csv = std::env::temp_dir().join(format!("mrarm-sweep-{}.csv", std::process::id()));
-    let out = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let out = common::mrarm()
         .args([
             "sweep",
             "default",
@@ -80,11 +79,7 @@ fn unknown_metric_and_bad_keys_are_named() {
         .unwrap_err()
         .to_string()
         .contains("rms_dX"));
-    let base = mrarm_core::Scenario::from_toml_str(
-        mrarm_core::presets::find("default").unwrap().text,
-        "default",
-    )
-    .unwrap();
+    let base = common::preset_scenario("default", &[]);
     let e = run_point(
         &base,
         &[("terrain.heigth".to_string(), 0.1)],
@@ -127,7 +122,7 @@ fn failing_points_are_reported_and_the_others_complete() {
     let file = dir.join("bw.toml");
     std::fs::write(&file, base_text).unwrap();
     let csv = dir.join("out.csv");
-    let out = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let out = common::mrarm()
         .arg("sweep")
         .arg(&file)
         .args(["--param", "arm.c1=-1000:9000:3"])
@@ -202,7 +197,7 @@ fn failing_points_are_reported_and_the_others_complete() {
 
 #[test]
 fn a_sweep_of_an_unknown_key_is_refused_before_any_run() {
-    let out = Command::new(env!("CARGO_BIN_EXE_mrarm"))
+    let out = common::mrarm()
         .args(["sweep", "default", "--param", "arm.c9=1:2:2"])
         .output()
         .unwrap();

@@ -3,9 +3,9 @@
 //! (the same numbers as `point_metrics` called directly), an unknown job or a bad message with an
 //! error, never a panic.
 
+use crate::support as common;
 use mrarm_core::analysis::sweep::point_metrics;
 use mrarm_core::presets;
-use mrarm_core::Scenario;
 use mrarm_sweep_worker::message;
 use serde_json::{json, Value};
 
@@ -20,14 +20,14 @@ fn point(gen: u64, i: usize, overrides: &[&str]) -> Value {
 
 #[test]
 fn a_point_gets_the_cores_metrics() {
-    let toml = presets::find("default").unwrap().text;
+    let toml = common::preset_text("default");
     let metrics = ["rms_dC", "F_zef"];
     assert_eq!(message(&setup(7, toml, &[], &metrics)), "");
     let overrides = ["terrain.height=0.04", "sim.duration=3"];
     let got = point(7, 3, &overrides);
     assert_eq!(got["gen"], 7);
     assert_eq!(got["i"], 3);
-    let base = Scenario::from_toml_str(toml, "sweep").unwrap();
+    let base = common::preset_scenario("default", &[]);
     let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let m: Vec<String> = metrics.iter().map(|s| s.to_string()).collect();
     let want = point_metrics(&base, &o, &m, &presets::read_data).unwrap();
@@ -44,7 +44,7 @@ fn a_point_gets_the_cores_metrics() {
 #[test]
 fn a_loaded_data_file_is_read_before_the_embedded_ones() {
     // a measured-motion preset whose motion file the user replaced: a still base
-    let toml = presets::find("measured-motion").unwrap().text;
+    let toml = common::preset_text("measured-motion");
     let mut still = String::from("t,z_A,theta\n");
     for k in 0..=100 {
         still.push_str(&format!("{},0,0\n", k as f64 * 0.1));
@@ -67,7 +67,7 @@ fn a_loaded_data_file_is_read_before_the_embedded_ones() {
 
 #[test]
 fn errors_are_answers() {
-    let toml = presets::find("default").unwrap().text;
+    let toml = common::preset_text("default");
     message(&setup(3, toml, &[], &["rms_dC"]));
     // a point of another job
     let other = point(4, 0, &[]);

@@ -155,15 +155,18 @@ fn the_rigid_wheel_on_the_default_step_is_warned_about() {
 }
 
 fn robot(pad_length: f64) -> Scenario {
-    let o = vec![
-        format!("chassis.track_pad_length={pad_length}"),
-        "control.law=constant".to_string(),
-        // linear dampers: the stepped sine then differs from the linear response only by the pad
-        "damper1.model=viscous".to_string(),
-        "damper2.model=viscous".to_string(),
-        "terrain.profile=flat".to_string(),
-    ];
-    Scenario::from_toml_with_overrides(presets::find("default").unwrap().text, "robot", &o).unwrap()
+    let pad = format!("chassis.track_pad_length={pad_length}");
+    common::preset_scenario(
+        "default",
+        &[
+            &pad,
+            "control.law=constant",
+            // linear dampers: the stepped sine then differs from the linear response only by the pad
+            "damper1.model=viscous",
+            "damper2.model=viscous",
+            "terrain.profile=flat",
+        ],
+    )
 }
 
 #[test]

@@ -2,6 +2,7 @@
 //! `URLSearchParams` and hands the pairs over): good pairs apply in order, bad keys and values
 //! are refused with a message naming them, and no input panics or leaves an invalid scenario.
 
+use crate::support as common;
 use mrarm_core::presets;
 use mrarm_core::scenario::query::{apply_query, MAX_PAIRS};
 use mrarm_core::scenario::registry;
@@ -9,7 +10,7 @@ use mrarm_core::{Model, Scenario};
 use proptest::prelude::*;
 
 fn default() -> Scenario {
-    Scenario::from_toml_str(presets::find("default").unwrap().text, "default").unwrap()
+    common::preset_scenario("default", &[])
 }
 
 fn pairs(p: &[(&str, &str)]) -> Vec<(String, String)> {

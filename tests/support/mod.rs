@@ -3,13 +3,32 @@
 
 use mrarm_core::presets;
 use mrarm_core::{Model, Scenario};
+use std::process::Command;
 
-/// The default preset with overrides, as a model.
-pub fn preset_model(name: &str, overrides: &[&str]) -> Model {
-    let p = presets::find(name).expect("preset exists");
+/// The TOML text of the preset `name`.
+pub fn preset_text(name: &str) -> &'static str {
+    presets::find(name).expect("preset exists").text
+}
+
+/// The preset `name` with `overrides` (`"key=value"`), as a scenario.
+pub fn preset_scenario(name: &str, overrides: &[&str]) -> Scenario {
     let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
-    let s = Scenario::from_toml_with_overrides(p.text, name, &o).expect("valid scenario");
-    Model::build(&s, &presets::read_data).expect("model builds")
+    Scenario::from_toml_with_overrides(preset_text(name), name, &o).expect("valid scenario")
+}
+
+/// The preset `name` with `overrides`, as a model.
+pub fn preset_model(name: &str, overrides: &[&str]) -> Model {
+    model_of(&preset_scenario(name, overrides))
+}
+
+/// `s` as a model, its data files read from the presets' ([`presets::read_data`]).
+pub fn model_of(s: &Scenario) -> Model {
+    Model::build(s, &presets::read_data).expect("model builds")
+}
+
+/// The `mrarm` binary, as a command to give arguments and run.
+pub fn mrarm() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_mrarm"))
 }
 
 /// `model` as the accuracy reference integrates it (docs/accuracy.md, "Convergence on the default
@@ -25,8 +44,7 @@ pub fn reference(model: &Model) -> Model {
 
 /// A scenario from TOML text, as a model.
 pub fn model_from(text: &str) -> Model {
-    let s = Scenario::from_toml_str(text, "test").expect("valid scenario");
-    Model::build(&s, &presets::read_data).expect("model builds")
+    model_of(&Scenario::from_toml_str(text, "test").expect("valid scenario"))
 }
 
 /// One stop of a run ([`stops`]): the state there, the output sample the run gave at it, and the

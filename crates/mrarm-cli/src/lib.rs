@@ -27,6 +27,8 @@ pub enum Command {
     Presets,
     /// Every scenario key with its unit, default, range and meaning (also as JSON or Markdown).
     Keys(commands::keys::KeysArgs),
+    /// Every output column and summary metric with its unit and meaning (also JSON or Markdown).
+    Outputs(commands::outputs::OutputsArgs),
     /// Natural frequencies, damping ratios and mode shapes of the linearised system.
     Modes(commands::modes::ModesArgs),
     /// Transmissibility from z_A, theta or the road to an output (linear, or stepped sines).
@@ -58,6 +60,7 @@ pub fn main_with(cli: Cli) -> i32 {
             Err(e) => Err(e),
         },
         Some(Command::Keys(a)) => commands::keys::run(&a),
+        Some(Command::Outputs(a)) => commands::outputs::run(&a),
         Some(Command::Laws(a)) => commands::laws::run_laws(&a),
         Some(Command::Report(a)) => commands::report::run_report(&a),
         Some(Command::Fluid(a)) => commands::fluid::run(&a),

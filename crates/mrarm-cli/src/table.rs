@@ -24,3 +24,25 @@ pub fn num(v: f64) -> String {
             .to_string()
     }
 }
+
+/// Prints `rows` under `header` in columns as wide as their widest cell (the last column as it
+/// is).
+pub fn print_aligned<const N: usize>(header: &[&str; N], rows: &[[&str; N]]) {
+    let mut w = [0usize; N];
+    for r in std::iter::once(header).chain(rows.iter()) {
+        for (i, c) in r.iter().enumerate() {
+            w[i] = w[i].max(c.len());
+        }
+    }
+    for r in std::iter::once(header).chain(rows.iter()) {
+        let mut line = String::new();
+        for (i, c) in r.iter().enumerate() {
+            if i + 1 == N {
+                line.push_str(c);
+            } else {
+                line.push_str(&format!("{c:<width$}  ", width = w[i]));
+            }
+        }
+        println!("{}", line.trim_end());
+    }
+}

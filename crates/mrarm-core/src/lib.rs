@@ -11,8 +11,8 @@
 //! - A damper force `R > 0` resists extension; the power it absorbs is `R v`.
 //!
 //! # Structure (lowest layer first; docs/architecture.md)
-//! - [`error`], [`budget`], [`numerics`]: typed errors, the bounds on one command's work, and
-//!   the numerics every layer shares (portable elementary functions, splines, random numbers).
+//! - [`error`], [`budget`], [`column_names`], [`numerics`]: typed errors, the bounds on one
+//!   command's work, the output columns' names, and the numerics every layer shares (portable elementary functions, splines, random numbers).
 //! - [`damper`] (every damper model and its mount) and [`state`] (what is integrated).
 //! - [`scenario`]: the TOML scenario, its key registry and validation; [`presets`] embeds the
 //!   preset scenarios and their data files.
@@ -27,6 +27,7 @@
 
 pub mod analysis;
 pub mod budget;
+pub mod column_names;
 pub mod damper;
 pub mod error;
 pub mod numerics;

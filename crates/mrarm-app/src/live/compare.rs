@@ -10,6 +10,7 @@ use eframe::egui;
 use mrarm_core::plant::Sample;
 use mrarm_core::presets;
 use mrarm_core::run::metrics::Summary;
+use mrarm_core::run::summary_metrics as metric_names;
 use mrarm_core::{run, Model, Scenario};
 
 /// Most references pinned at once.
@@ -306,8 +307,8 @@ impl Compare {
             "references": self.references.iter().map(|r| serde_json::json!({
                 "name": r.name,
                 "samples": r.samples.len(),
-                "rms_dC": r.summary.rms_d_c,
-                "peak_dC": r.summary.peak_d_c,
+                metric_names::RMS_D_C: r.summary.rms_d_c,
+                metric_names::PEAK_D_C: r.summary.peak_d_c,
             })).collect::<Vec<_>>(),
             "current_rms_dC": self.current.as_ref().map(|(_, s)| s.rms_d_c),
             "refused": self.refused,

@@ -3,6 +3,7 @@
 //! knows nothing of the simulation.
 
 use glam::DVec2;
+use mrarm_core::parts::arm::ArmPose;
 use mrarm_core::plant::model::Model;
 use mrarm_core::plant::Sample;
 use mrarm_core::road::Road;
@@ -153,7 +154,7 @@ fn robot_focus(model: &Model, s: &Sample) -> [f64; 2] {
 /// The world rectangle `[x0, z0, x1, z1]` [m] that holds the whole robot (hull, tracks and the
 /// nominal arm) or the two-mass oscillator at this sample, with a margin: what "fit" frames.
 pub fn bounds(model: &Model, s: &Sample) -> [f64; 4] {
-    let r = model.chassis.wheel_radius;
+    let r = model.plant.wheel_radius(model);
     if !model.plant.has_arm() {
         return [s.x_a - 0.45, -0.05, s.x_a + 0.45, r + 0.55];
     }
@@ -220,47 +221,101 @@ pub fn reference_arm(model: &Model, s: &Sample, magnification: f64, color: [f32;
 /// Builds the scene of a robot model at one sample.
 pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
     let mut sc = Scene::default();
-    road(
-        &model.road,
-        model.chassis.wheel_radius,
-        opt.x_range,
-        &mut sc,
-    );
+    road(&model.road, opt.x_range, &mut sc);
     if !model.plant.has_arm() {
         quarter_car(model, s, &mut sc);
         return sc;
     }
     let s = &on_road(model, s);
-    let ch = &model.chassis;
-    let r = ch.wheel_radius;
-    let theta = s.theta;
-    let rot = DVec2::from_angle(theta);
-    let x_hull = s.x_a - (ch.hinge[0] * theta.cos() - ch.hinge[1] * theta.sin());
-    let o = DVec2::new(x_hull, model.cg_height + s.z_hull);
-    let to_world = |p: DVec2| o + rot.rotate(p);
+    let hull = Hull::at(model, s);
     sc.focus = robot_focus(model, s);
+    let centres = wheel_centres(model, s, &hull);
+    hull_body(model, &hull, &mut sc);
+    // sprocket (rear) and idler (front), raised, fixed to the hull
+    let sprocket = hull.to_world(DVec2::new(hull.lo - 0.16, hull.bottom + 0.02));
+    let idler = hull.to_world(DVec2::new(hull.hi + 0.16, hull.bottom + 0.02));
+    let rs = (hull.r * 0.9) as f32;
+    let belt = track_belt(&hull, &centres, [sprocket, idler], rs);
+    track(&belt, s.x_a, &mut sc);
+    wheels(&hull, &centres, [sprocket, idler], rs, &mut sc);
+    arm(model, s, opt, &hull, &mut sc);
+    sc
+}
 
-    // wheels: centres follow the wheel states (contact load gives the deflection of the track)
-    let lo = ch.stations().iter().cloned().fold(f64::MAX, f64::min);
-    let hi = ch.stations().iter().cloned().fold(f64::MIN, f64::max);
+/// The hull at one sample: its pose and the extents the tracks and the arm are drawn from.
+struct Hull {
+    /// Pitch [rad].
+    theta: f64,
+    /// `(cos, sin)` of the pitch.
+    rot: DVec2,
+    /// World x of the CG [m].
+    x: f64,
+    /// World position of the CG [m].
+    o: DVec2,
+    /// Road-wheel radius [m].
+    r: f64,
+    /// The rearmost and the foremost wheel station [m].
+    lo: f64,
+    /// See `lo`.
+    hi: f64,
+    /// The hull body's underside, in the hull frame [m].
+    bottom: f64,
+    /// The hull body's top, in the hull frame [m].
+    top: f64,
+}
+
+impl Hull {
+    /// The hull of `model` at the sample `s`, placed on the road already ([`on_road`]).
+    fn at(model: &Model, s: &Sample) -> Hull {
+        let ch = &model.chassis;
+        let r = ch.wheel_radius;
+        let theta = s.theta;
+        let x = s.x_a - (ch.hinge[0] * theta.cos() - ch.hinge[1] * theta.sin());
+        let bottom = r + 0.04 - model.cg_height;
+        Hull {
+            theta,
+            rot: DVec2::from_angle(theta),
+            x,
+            o: DVec2::new(x, model.cg_height + s.z_hull),
+            r,
+            lo: ch.stations().iter().cloned().fold(f64::MAX, f64::min),
+            hi: ch.stations().iter().cloned().fold(f64::MIN, f64::max),
+            bottom,
+            top: bottom + 0.26,
+        }
+    }
+
+    /// The world position [m] of `p` in the hull frame [m].
+    fn to_world(&self, p: DVec2) -> DVec2 {
+        self.o + self.rot.rotate(p)
+    }
+}
+
+/// The road wheels' centres [m]: they follow the wheel states (contact load gives the
+/// deflection of the track), or the hull where its motion is prescribed.
+fn wheel_centres(model: &Model, s: &Sample, hull: &Hull) -> Vec<DVec2> {
+    let (ch, r) = (&model.chassis, hull.r);
     let wheel_z: Vec<f64> = if model.motion.is_none() {
         (0..model.layout.wheels).map(|i| r + s.z_w[i]).collect()
     } else {
         ch.stations()
             .iter()
-            .map(|a| r + (to_world(DVec2::new(*a, 0.0)).y - model.cg_height))
+            .map(|a| r + (hull.to_world(DVec2::new(*a, 0.0)).y - model.cg_height))
             .collect()
     };
-    let centres: Vec<DVec2> = ch
-        .stations()
+    ch.stations()
         .iter()
         .zip(&wheel_z)
-        .map(|(a, z)| DVec2::new(x_hull + a, *z))
-        .collect();
-    // hull body, resting above the wheels
-    let bottom = r + 0.04 - model.cg_height;
-    let (x0, x1) = (lo - r - 0.10, hi + r + 0.10);
-    let hull_c = to_world(DVec2::new(0.5 * (x0 + x1), bottom + 0.13));
+        .map(|(a, z)| DVec2::new(hull.x + a, *z))
+        .collect()
+}
+
+/// The hull body, resting above the wheels, with its dark top strip, and the pedestal from the
+/// hull's top to hinge A (the shoulder stands on the hull).
+fn hull_body(model: &Model, hull: &Hull, sc: &mut Scene) {
+    let (r, bottom, theta) = (hull.r, hull.bottom, hull.theta);
+    let (x0, x1) = (hull.lo - r - 0.10, hull.hi + r + 0.10);
+    let hull_c = hull.to_world(DVec2::new(0.5 * (x0 + x1), bottom + 0.13));
     sc.prims.push(Prim::Box {
         c: v(hull_c),
         h: [0.5 * (x1 - x0) as f32, 0.13],
@@ -268,29 +323,31 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         color: HULL,
     });
     sc.prims.push(Prim::Box {
-        c: v(to_world(DVec2::new(0.5 * (x0 + x1), bottom + 0.245))),
+        c: v(hull.to_world(DVec2::new(0.5 * (x0 + x1), bottom + 0.245))),
         h: [0.5 * (x1 - x0) as f32 - 0.02, 0.015],
         angle: theta as f32,
         color: HULL_DARK,
     });
-    // pedestal from the hull's top to hinge A (the shoulder stands on the hull)
-    let top = bottom + 0.26;
-    let hinge = DVec2::new(ch.hinge[0], ch.hinge[1]);
+    let top = hull.top;
+    let hinge = DVec2::new(model.chassis.hinge[0], model.chassis.hinge[1]);
     if hinge.y > top {
         sc.prims.push(Prim::Box {
-            c: v(to_world(DVec2::new(hinge.x, 0.5 * (top + hinge.y)))),
+            c: v(hull.to_world(DVec2::new(hinge.x, 0.5 * (top + hinge.y)))),
             h: [0.035, (0.5 * (hinge.y - top)) as f32],
             angle: theta as f32,
             color: HULL_DARK,
         });
     }
-    // sprocket (rear) and idler (front), raised, fixed to the hull
-    let sprocket = to_world(DVec2::new(lo - 0.16, bottom + 0.02));
-    let idler = to_world(DVec2::new(hi + 0.16, bottom + 0.02));
-    let rs = (r * 0.9) as f32;
-    // track belt: lower run under the wheels, upper run over the sprocket and idler
-    let tw = 0.012f32;
-    let under: Vec<DVec2> = centres.iter().map(|c| *c - DVec2::new(0.0, r)).collect();
+}
+
+/// The track belt as a closed polyline [m]: the lower run under the road wheels at `centres`,
+/// the upper run over the sprocket and the idler (`ends`, of radius `rs` [m]).
+fn track_belt(hull: &Hull, centres: &[DVec2], ends: [DVec2; 2], rs: f32) -> Vec<DVec2> {
+    let ([sprocket, idler], rot) = (ends, hull.rot);
+    let under: Vec<DVec2> = centres
+        .iter()
+        .map(|c| *c - DVec2::new(0.0, hull.r))
+        .collect();
     let top_s = sprocket + rot.rotate(DVec2::new(0.0, rs as f64));
     let top_i = idler + rot.rotate(DVec2::new(0.0, rs as f64));
     let mut belt = vec![top_s];
@@ -301,6 +358,13 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
     belt.push(idler + rot.rotate(DVec2::new(rs as f64 * 0.7, 0.0)));
     belt.push(top_i);
     belt.push(top_s);
+    belt
+}
+
+/// The track along `belt` and its shoes moving with it: marks spaced `pitch` along the
+/// polyline, shifted by the distance driven (the hinge's world x `x_a` [m]).
+fn track(belt: &[DVec2], x_a: f64, sc: &mut Scene) {
+    let tw = 0.012f32;
     for w in belt.windows(2) {
         sc.prims.push(Prim::Segment {
             a: v(w[0]),
@@ -309,11 +373,10 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
             color: TRACK,
         });
     }
-    // track shoes moving with the belt: marks spaced `pitch` along the polyline, shifted by the distance driven
     let pitch = 0.06;
     let lengths: Vec<f64> = belt.windows(2).map(|w| (w[1] - w[0]).length()).collect();
     let total: f64 = lengths.iter().sum();
-    let shift = (s.x_a).rem_euclid(pitch);
+    let shift = (x_a).rem_euclid(pitch);
     let mut d = shift;
     while d < total {
         let (mut acc, mut k) = (0.0, 0);
@@ -331,7 +394,13 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         }
         d += pitch;
     }
-    for p in [sprocket, idler] {
+}
+
+/// The sprocket and the idler (`ends`, of radius `rs` [m]) and the road wheels at `centres`,
+/// each with its hub.
+fn wheels(hull: &Hull, centres: &[DVec2], ends: [DVec2; 2], rs: f32, sc: &mut Scene) {
+    let r = hull.r;
+    for p in ends {
         sc.prims.push(Prim::Circle {
             c: v(p),
             r: rs,
@@ -343,7 +412,7 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
             color: HUB,
         });
     }
-    for c in &centres {
+    for c in centres {
         sc.prims.push(Prim::Circle {
             c: v(*c),
             r: r as f32 - 0.004,
@@ -355,9 +424,12 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
             color: HUB,
         });
     }
+}
 
-    // the arm, its deviations magnified
-    let arm = &model.arm;
+/// The arm, its deviations magnified: the nominal arm as a ghost if asked for, the dampers,
+/// the links, the joints and masses, and the hinges' labels.
+fn arm(model: &Model, s: &Sample, opt: &ViewOptions, hull: &Hull, sc: &mut Scene) {
+    let (arm, theta) = (&model.arm, hull.theta);
     let a = DVec2::new(s.x_a, model.hinge_height() + s.z_a);
     let k = opt.magnification;
     let shown = arm.pose([a.x, a.y], theta, [s.q[0] * k, s.q[1] * k]);
@@ -376,7 +448,50 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
             });
         }
     }
-    // dampers: body end on the preceding body, rod end on the lever; cylinder then rod
+    dampers(model, s, opt, hull, &shown, a, sc);
+    for (p, q) in [(a, b), (b, c)] {
+        sc.prims.push(Prim::Segment {
+            a: v(p),
+            b: v(q),
+            w: 0.024,
+            color: LINK,
+        });
+    }
+    sc.prims.push(Prim::Circle {
+        c: v(a),
+        r: 0.035,
+        color: JOINT,
+    });
+    let mass_r = |m: f64| (0.025 + 0.012 * m.cbrt()) as f32;
+    for (p, m) in [(b, arm.m_b), (c, arm.m_c)] {
+        sc.prims.push(Prim::Circle {
+            c: v(p),
+            r: mass_r(m),
+            color: MASS,
+        });
+    }
+    for (p, t) in [(a, "A shoulder"), (b, "B elbow"), (c, "C gripper")] {
+        sc.labels.push(Label {
+            at: v(p + DVec2::new(0.04, 0.05)),
+            text: t.into(),
+        });
+    }
+}
+
+/// The dampers of the arm `shown` with hinge A at `a` [m]: body end on the preceding body, rod
+/// end on the lever; the bracket that holds the body end, the cylinder in the colour of its
+/// force, then the rod.
+fn dampers(
+    model: &Model,
+    s: &Sample,
+    opt: &ViewOptions,
+    hull: &Hull,
+    shown: &ArmPose,
+    a: DVec2,
+    sc: &mut Scene,
+) {
+    let (arm, theta) = (&model.arm, hull.theta);
+    let b = DVec2::from(shown.b);
     let joints = [(a, theta), (b, shown.p1)];
     for kd in 0..2 {
         if matches!(model.dampers[kd].kind, mrarm_core::damper::DamperKind::None) {
@@ -391,8 +506,8 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
         // the bracket that holds the damper's body end on its body: a strut down to the hull's
         // top for damper 1, to the nearest point of link AB for damper 2
         let foot = if kd == 0 {
-            let local = DVec2::new(rot.x, -rot.y).rotate(body - o);
-            to_world(DVec2::new(local.x, top.min(local.y)))
+            let local = DVec2::new(hull.rot.x, -hull.rot.y).rotate(body - hull.o);
+            hull.to_world(DVec2::new(local.x, hull.top.min(local.y)))
         } else {
             let ab = b - a;
             let u = ((body - a).dot(ab) / ab.length_squared().max(1e-12)).clamp(0.0, 1.0);
@@ -427,41 +542,12 @@ pub fn build(model: &Model, s: &Sample, opt: &ViewOptions) -> Scene {
             color: JOINT,
         });
     }
-    for (p, q) in [(a, b), (b, c)] {
-        sc.prims.push(Prim::Segment {
-            a: v(p),
-            b: v(q),
-            w: 0.024,
-            color: LINK,
-        });
-    }
-    sc.prims.push(Prim::Circle {
-        c: v(a),
-        r: 0.035,
-        color: JOINT,
-    });
-    let mass_r = |m: f64| (0.025 + 0.012 * m.cbrt()) as f32;
-    sc.prims.push(Prim::Circle {
-        c: v(b),
-        r: mass_r(arm.m_b),
-        color: MASS,
-    });
-    sc.prims.push(Prim::Circle {
-        c: v(c),
-        r: mass_r(arm.m_c),
-        color: MASS,
-    });
-    for (p, t) in [(a, "A shoulder"), (b, "B elbow"), (c, "C gripper")] {
-        sc.labels.push(Label {
-            at: v(p + DVec2::new(0.04, 0.05)),
-            text: t.into(),
-        });
-    }
-    sc
 }
 
+/// The two-mass oscillator: its wheel (of the radius the model rolls it with), the suspension
+/// damper in the colour of its force, and the body.
 fn quarter_car(model: &Model, s: &Sample, sc: &mut Scene) {
-    let r = model.chassis.wheel_radius;
+    let r = model.plant.wheel_radius(model);
     let x = s.x_a;
     let zu = r + s.q[1];
     let zs = r + 0.35 + s.q[0];
@@ -485,7 +571,9 @@ fn quarter_car(model: &Model, s: &Sample, sc: &mut Scene) {
     });
 }
 
-fn road(road: &Road, r: f64, x: [f64; 2], sc: &mut Scene) {
+/// The road over the visible world x range `x` [m]: the ground with its rectangular
+/// protrusions and the surface line, or a tabulated profile filled down to 10 m below.
+fn road(road: &Road, x: [f64; 2], sc: &mut Scene) {
     let (lo, hi) = (x[0] as f32, x[1] as f32);
     match road {
         Road::Rects(rs) => {
@@ -537,5 +625,40 @@ fn road(road: &Road, r: f64, x: [f64; 2], sc: &mut Scene) {
             }
         }
     }
-    let _ = r;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use mrarm_core::run::Simulation;
+    use mrarm_core::Scenario;
+
+    /// The two-mass oscillator's wheel is drawn, and framed, at `quarter_car.wheel_radius`, the
+    /// radius its road envelope is built with, not at the robot's `chassis.wheel_radius`.
+    #[test]
+    fn the_oscillators_wheel_is_drawn_at_the_radius_the_model_rolls_it_with() {
+        let text = mrarm_core::presets::find("quarter-car").unwrap().text;
+        let overrides = ["quarter_car.wheel_radius=0.1".to_string()];
+        let s = Scenario::from_toml_with_overrides(text, "quarter-car", &overrides).unwrap();
+        let model = Model::build(&s, &mrarm_core::presets::read_data).unwrap();
+        assert_ne!(model.chassis.wheel_radius, 0.1);
+        let sample = Simulation::new(model.clone()).sample();
+        let opt = ViewOptions {
+            magnification: 1.0,
+            ghost: false,
+            force_scale: 300.0,
+            x_range: [-2.0, 2.0],
+        };
+        let wheel = build(&model, &sample, &opt)
+            .prims
+            .into_iter()
+            .find_map(|p| match p {
+                Prim::Circle { c, r, color } if color == WHEEL => Some((c, r)),
+                _ => None,
+            });
+        let (centre, r) = wheel.expect("the oscillator's wheel is drawn");
+        assert_eq!(r, 0.1);
+        assert!((centre[1] as f64 - (0.1 + sample.q[1])).abs() < 1e-6);
+        assert!((bounds(&model, &sample)[3] - 0.65).abs() < 1e-12);
+    }
 }

@@ -6,6 +6,7 @@ use crate::live::compare::{label, percent, Compare, COLOURS};
 use crate::live::runner::LiveSim;
 use eframe::egui;
 use mrarm_core::run::metrics::Summary;
+use mrarm_core::run::summary_metrics as metric_names;
 
 /// One row of the table: label, tooltip, value [display unit] and its unit.
 type Row = (
@@ -41,7 +42,7 @@ const ARM_ROWS: &[Row] = &[
         "mm",
     ),
     (
-        "F_zef",
+        metric_names::F_ZEF,
         "Effective track load fluctuation (paper eq. 1)",
         |s| s.f_zef.unwrap_or(f64::NAN),
         "N",

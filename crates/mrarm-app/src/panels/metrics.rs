@@ -6,6 +6,7 @@ use crate::widgets::table::{self, Cell};
 use crate::ViewState;
 use eframe::egui;
 use mrarm_core::run::metrics::Summary;
+use mrarm_core::run::summary_metrics as metric_names;
 
 /// The settling time of C as the page shows it: the time |dC| last left the band, or "not
 /// settled" when it is outside the band at the end of the samples.
@@ -108,7 +109,7 @@ pub fn ui(ui: &mut egui::Ui, live: &mut LiveSim, view: &mut ViewState) {
             &|c| c.settling.clone(),
         );
         row(
-            "F_zef",
+            metric_names::F_ZEF,
             "Effective track load fluctuation, paper eq. 1. With measured base motion \
              there is no chassis model and so no track loads: F_zef is not computed.",
             &|c| f_zef_text(&c.summary),

@@ -7,22 +7,11 @@ use crate::panels::controls::Controls;
 use crate::widgets::param_keys;
 use eframe::egui;
 use mrarm_core::damper::DamperModel;
-use mrarm_core::scenario::{DamperConfig, Law, ModelKind, ProfileKind, Switching};
-
-/// Whether a damper model has a coil (an MR damper).
-pub fn is_mr(m: DamperModel) -> bool {
-    matches!(
-        m,
-        DamperModel::Bingham
-            | DamperModel::BoucWen
-            | DamperModel::Maxwell
-            | DamperModel::RotaryShear
-    )
-}
+use mrarm_core::scenario::{DamperConfig, Law, ProfileKind, Switching};
 
 /// Draws the parameter section.
 pub fn ui(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim) {
-    if live.scenario.model == ModelKind::Robot {
+    if live.scenario.model.has_arm() {
         egui::CollapsingHeader::new("road and drive")
             .default_open(true)
             .show(ui, |ui| road(c, ui, live));
@@ -53,8 +42,8 @@ pub fn ui(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim) {
                     c.apply(live, s);
                 }
                 let mr = [
-                    is_mr(live.scenario.damper1.model()),
-                    is_mr(live.scenario.damper2.model()),
+                    live.scenario.damper1.model().is_controllable(),
+                    live.scenario.damper2.model().is_controllable(),
                 ];
                 control(c, ui, live, mr);
             });
@@ -69,7 +58,7 @@ pub fn ui(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim) {
         if m == DamperModel::Viscous {
             c.param(ui, live, param_keys::QC_DAMPING, None);
         }
-        control(c, ui, live, [is_mr(m), false]);
+        control(c, ui, live, [m.is_controllable(), false]);
     }
 }
 
@@ -123,14 +112,7 @@ fn control(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim, mr: [bool; 2
     egui::ComboBox::from_label("control law")
         .selected_text(law_name(s.control.law))
         .show_ui(ui, |ui| {
-            for l in [
-                Law::Constant,
-                Law::Skyhook,
-                Law::Groundhook,
-                Law::Hybrid,
-                Law::Feedback,
-                Law::Pulse,
-            ] {
+            for l in Law::ALL {
                 ui.selectable_value(&mut s.control.law, l, law_name(l));
             }
         });

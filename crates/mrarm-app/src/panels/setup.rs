@@ -5,9 +5,10 @@ use crate::live::runner::LiveSim;
 use crate::panels::controls::Controls;
 use crate::widgets::messages::Offer;
 use eframe::egui;
+use mrarm_core::column_names as col;
 use mrarm_core::numerics::table_csv::parse_numeric_csv;
 use mrarm_core::presets;
-use mrarm_core::scenario::{Coupling, ModelKind, ProfileKind};
+use mrarm_core::scenario::{Coupling, ProfileKind};
 use mrarm_core::Scenario;
 
 /// Draws the setup section.
@@ -63,7 +64,7 @@ pub fn ui(c: &mut Controls, ui: &mut egui::Ui, live: &mut LiveSim) {
 /// The data files the running model reads, named on the page.
 fn active_files(ui: &mut egui::Ui, live: &mut LiveSim) {
     let s = &live.scenario;
-    if s.model == ModelKind::QuarterCar {
+    if !s.model.has_chassis() {
         return;
     }
     if let Some(m) = &s.chassis.motion {
@@ -112,7 +113,7 @@ pub fn open_text(live: &mut LiveSim, name: &str, text: &str) {
     let csv = file.to_ascii_lowercase().ends_with(".csv");
     let table = csv.then(|| parse_numeric_csv(text, &file).ok()).flatten();
     let has = |c: &str| table.as_ref().is_some_and(|t| t.index(c).is_some());
-    if csv && has("x") && has("z") && !has("z_A") {
+    if csv && has("x") && has("z") && !has(col::Z_A) {
         // a road profile: the chassis model drives over it
         let mut s = live.scenario.clone();
         s.terrain.profile = ProfileKind::File;

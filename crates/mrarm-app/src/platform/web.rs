@@ -3,6 +3,7 @@
 //! small state exchange behind the JavaScript test hooks (exported from the binary's `main.rs`).
 
 use crate::MrArmApp;
+use mrarm_core::run::summary_metrics as metric_names;
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -243,8 +244,8 @@ pub fn state(app: &MrArmApp) -> serde_json::Value {
     let band = live.scenario.sim.settle_band;
     let last = live.last_run.as_ref().map(|r| {
         serde_json::json!({
-            "rms_dC": r.summary.rms_d_c,
-            "peak_dC": r.summary.peak_d_c,
+            metric_names::RMS_D_C: r.summary.rms_d_c,
+            metric_names::PEAK_D_C: r.summary.peak_d_c,
             "duration": r.summary.duration,
             "settling_C": r.summary.settling_time_c,
         })
@@ -261,8 +262,8 @@ pub fn state(app: &MrArmApp) -> serde_json::Value {
         "frames": app.frames,
         "first_frame_ms": app.first_frame_ms,
         "dC": s.d_c,
-        "rms_dC": sum.rms_d_c,
-        "peak_dC": sum.peak_d_c,
+        metric_names::RMS_D_C: sum.rms_d_c,
+        metric_names::PEAK_D_C: sum.peak_d_c,
         "settling_C": crate::panels::metrics::settling_text(&sum, s.d_c_abs(), band, live.metrics_since),
         "last_run": last,
         "metrics_note": live.metrics_note,

@@ -12,15 +12,9 @@ use eframe::egui;
 use egui_plot::{Line, MarkerShape, Plot, PlotPoints, Points, VLine};
 use mrarm_core::analysis::stroke::{checked_stroke_test, StrokePoint, StrokeTest};
 use mrarm_core::damper::fluid::Fluid;
+use mrarm_core::damper::fluid::CURVE_H_MAX;
 use mrarm_core::damper::{Damper, DamperKind};
 use mrarm_core::scenario::Scenario;
-
-/// Points per cycle of the rig (the command line's).
-pub const POINTS_PER_CYCLE: u32 = 400;
-/// Cycles of the rig (the command line's default); the plots show the last.
-pub const CYCLES: u32 = 3;
-/// Highest field of the yield-stress curve [A/m] (`mrarm fluid`'s default `--h-max`).
-pub const H_MAX: f64 = 300e3;
 
 /// Colours of the loops, one per current.
 pub const COLOURS: [egui::Color32; 6] = [
@@ -37,14 +31,15 @@ pub const COLOURS: [egui::Color32; 6] = [
 pub struct Loop {
     /// Coil current [A].
     pub current: f64,
-    /// Every point of the test (`CYCLES * POINTS_PER_CYCLE + 1`).
+    /// Every point of the test (the rig's default cycles times its points per cycle, plus one;
+    /// the plots show the last cycle).
     pub points: Vec<StrokePoint>,
 }
 
 impl Loop {
     /// The last cycle's points.
     pub fn last_cycle(&self) -> &[StrokePoint] {
-        let per = POINTS_PER_CYCLE as usize;
+        let per = StrokeTest::default().points_per_cycle as usize;
         &self.points[self.points.len().saturating_sub(per + 1)..]
     }
 
@@ -110,8 +105,8 @@ impl Default for DamperLab {
         DamperLab {
             damper: 1,
             currents_text: "0, 1, 2".into(),
-            amplitude: 0.015,
-            frequency: 2.5,
+            amplitude: StrokeTest::default().amplitude,
+            frequency: StrokeTest::default().frequency,
             result: None,
             computed_for: None,
             computations: 0,
@@ -171,9 +166,7 @@ pub fn compute(
     let test = StrokeTest {
         amplitude,
         frequency,
-        cycles: CYCLES,
-        current: 0.0,
-        points_per_cycle: POINTS_PER_CYCLE,
+        ..StrokeTest::default()
     };
     test.check()?;
     let loops = currents
@@ -386,7 +379,7 @@ fn fluid_plot(ui: &mut egui::Ui, d: &Damper, fluid: Option<(Fluid, f64)>, runnin
     };
     let curve: PlotPoints = (0..=300)
         .map(|k| {
-            let h = H_MAX * k as f64 / 300.0;
+            let h = CURVE_H_MAX * k as f64 / 300.0;
             [h / 1e3, fluid.yield_stress(h) / 1e3]
         })
         .collect();

@@ -11,7 +11,6 @@ use eframe::egui;
 use mrarm_core::analysis::design::report::short;
 use mrarm_core::analysis::design::{design, DesignInputs, DesignMode, DesignResult, Status};
 use mrarm_core::damper::fluid::Fluid;
-use mrarm_core::scenario::ModelKind;
 use mrarm_core::SimError;
 
 /// One numeric input of the designer, as the view shows it.
@@ -535,11 +534,11 @@ impl Designer {
         ui.add_space(4.0);
         let n = inp.damper;
         let at = if n == 1 { "A, shoulder" } else { "B, elbow" };
-        let robot = live.scenario.model == ModelKind::Robot;
+        let has_arm = live.scenario.model.has_arm();
         ui.horizontal_wrapped(|ui| {
             let b = ui
                 .add_enabled(
-                    robot,
+                    has_arm,
                     egui::Button::new(format!("apply to damper {n} ({at}) of the running setup")),
                 )
                 .on_hover_text(

@@ -8,8 +8,8 @@
 use crate::live::runner::LiveSim;
 use eframe::egui;
 use egui_plot::{GridMark, Line, MarkerShape, Plot, PlotPoints, Points};
-use mrarm_core::analysis::frf::{check_input_output, linear_frf, log_frequencies, nonlinear_frf};
-use mrarm_core::analysis::frf::{FrfPoint, Input, OUTPUTS};
+use mrarm_core::analysis::frf::{linear_frf, log_frequencies, nonlinear_frf};
+use mrarm_core::analysis::frf::{outputs_for, FrfPoint, Input};
 use mrarm_core::scenario::Scenario;
 
 /// Rod-speed amplitude of the equivalent viscous dampers of the linear response [m/s]
@@ -57,7 +57,7 @@ impl Stepped {
 pub struct FrfView {
     /// Excitation.
     pub input: Input,
-    /// Response (a name of [`OUTPUTS`]).
+    /// Response (a name of [`mrarm_core::analysis::frf::output_names`]).
     pub output: String,
     /// Lowest frequency [Hz].
     pub fmin: f64,
@@ -97,15 +97,6 @@ impl Default for FrfView {
             cancel_button: None,
         }
     }
-}
-
-/// The outputs the running model has for an input (those [`check_input_output`] accepts).
-pub fn outputs_for(s: &Scenario, input: Input) -> Vec<&'static str> {
-    OUTPUTS
-        .iter()
-        .copied()
-        .filter(|o| check_input_output(s, input, o).is_ok())
-        .collect()
 }
 
 /// `20 log10 |H|` [dB].
@@ -197,16 +188,26 @@ impl FrfView {
 
     /// Draws the view (the central panel).
     pub fn ui(&mut self, ui: &mut egui::Ui, live: &LiveSim) {
-        ui.horizontal_wrapped(|ui| {
-            ui.heading("frequency response");
-            ui.label(
-                egui::RichText::new(
-                    "from the linearised model (dampers as equivalent viscous ones at 0.02 m/s), \
-                     or from stepped sines of the full model (as `mrarm frf [--nonlinear]`)",
-                )
-                .small(),
-            );
-        });
+        title_row(ui);
+        self.inputs_row(ui, live);
+        self.update(live);
+        self.stepped_row(ui, live);
+        let lin = match &self.result {
+            Some(Ok(p)) => p,
+            Some(Err(e)) => {
+                ui.colored_label(ui.visuals().error_fg_color, e);
+                return;
+            }
+            None => return,
+        };
+        let stepped: &[FrfPoint] = self.stepped.as_ref().map_or(&[], |s| &s.points);
+        let unit = response_unit(&self.output, self.input);
+        legend_row(ui, lin, stepped, unit);
+        bode_plots(ui, lin, stepped, unit);
+    }
+
+    /// The excitation, the response and the frequencies of the linear response.
+    fn inputs_row(&mut self, ui: &mut egui::Ui, live: &LiveSim) {
         ui.horizontal_wrapped(|ui| {
             ui.label("from");
             for i in Input::ALL {
@@ -251,125 +252,62 @@ impl FrfView {
                     .suffix(" points"),
             );
         });
-        self.update(live);
-        ui.horizontal_wrapped(|ui| {
-            match self.stepped.as_ref().filter(|s| s.running()) {
-                Some(st) => {
-                    let (done, n) = (st.points.len(), st.fs.len());
-                    ui.add(
-                        egui::ProgressBar::new(done as f32 / n as f32)
-                            .desired_width(220.0)
-                            .text(format!(
-                                "stepped sines: {done} of {n} (now {:.2} Hz)",
-                                st.fs[done]
-                            )),
-                    );
-                    // its own id: the run button sits at the same place in the row
-                    let c = ui.push_id("stepped cancel", |ui| ui.button("cancel")).inner;
-                    self.cancel_button = Some(c.rect);
-                    if c.clicked() {
-                        if let Some(st) = self.stepped.as_mut() {
-                            st.cancelled = true;
-                        }
-                    }
-                    ui.ctx().request_repaint();
-                }
-                None => {
-                    ui.add(
-                        egui::DragValue::new(&mut self.stepped_points)
-                            .range(2..=60)
-                            .suffix(" frequencies"),
-                    );
-                    let b = ui.push_id("stepped run", |ui| ui.button("run stepped sines"));
-                    let b = b.inner.on_hover_text(format!(
-                        "Runs the full nonlinear model at each frequency: 20 periods (at least \
-                         3 s) to settle, 10 to measure, {AMPLITUDE} m (or rad) of excitation; \
-                         one frequency per frame"
-                    ));
-                    self.stepped_button = Some(b.rect);
-                    if b.clicked() {
-                        self.start_stepped(&live.scenario);
-                    }
-                    if let Some(st) = &self.stepped {
-                        let why = match (&st.error, st.cancelled) {
-                            (Some(e), _) => format!("stopped: {e}"),
-                            (None, true) => "cancelled".into(),
-                            _ => "done".into(),
-                        };
-                        ui.label(format!(
-                            "stepped sines: {} of {} frequencies, {why}",
-                            st.points.len(),
-                            st.fs.len()
-                        ));
-                    }
-                }
-            }
-        });
-        let lin = match &self.result {
-            Some(Ok(p)) => p,
-            Some(Err(e)) => {
-                ui.colored_label(ui.visuals().error_fg_color, e);
-                return;
-            }
-            None => return,
-        };
-        let stepped: &[FrfPoint] = self.stepped.as_ref().map_or(&[], |s| &s.points);
-        let unit = match (self.output.as_str(), self.input) {
-            ("q1" | "q2" | "theta", Input::Theta) => "rad/rad",
-            ("q1" | "q2" | "theta", _) => "rad/m",
-            (_, Input::Theta) => "m/rad",
-            _ => "m/m",
-        };
-        // the legend, outside the plots
-        ui.horizontal_wrapped(|ui| {
-            crate::views::analysis::legend_item(
-                ui,
-                LINEAR,
-                format!("linear ({} points)", lin.len()),
-                false,
-            );
-            if !stepped.is_empty() {
-                crate::views::analysis::legend_item(
-                    ui,
-                    STEPPED,
-                    format!("stepped sines ({})", stepped.len()),
-                    true,
+    }
+
+    /// The stepped sines: their progress and a cancel button while they run, else the number
+    /// of frequencies, the button that starts them and how the last ones ended.
+    fn stepped_row(&mut self, ui: &mut egui::Ui, live: &LiveSim) {
+        ui.horizontal_wrapped(|ui| match self.stepped.as_ref().filter(|s| s.running()) {
+            Some(st) => {
+                let (done, n) = (st.points.len(), st.fs.len());
+                ui.add(
+                    egui::ProgressBar::new(done as f32 / n as f32)
+                        .desired_width(220.0)
+                        .text(format!(
+                            "stepped sines: {done} of {n} (now {:.2} Hz)",
+                            st.fs[done]
+                        )),
                 );
+                // its own id: the run button sits at the same place in the row
+                let c = ui.push_id("stepped cancel", |ui| ui.button("cancel")).inner;
+                self.cancel_button = Some(c.rect);
+                if c.clicked() {
+                    if let Some(st) = self.stepped.as_mut() {
+                        st.cancelled = true;
+                    }
+                }
+                ui.ctx().request_repaint();
             }
-            if let Some(p) = peak(lin) {
-                ui.label(format!(
-                    "peak {:.1} dB ({:.3} {unit}) at {:.2} Hz",
-                    db(p.magnitude),
-                    p.magnitude,
-                    p.f
+            None => {
+                ui.add(
+                    egui::DragValue::new(&mut self.stepped_points)
+                        .range(2..=60)
+                        .suffix(" frequencies"),
+                );
+                let b = ui.push_id("stepped run", |ui| ui.button("run stepped sines"));
+                let b = b.inner.on_hover_text(format!(
+                    "Runs the full nonlinear model at each frequency: 20 periods (at least \
+                     3 s) to settle, 10 to measure, {AMPLITUDE} m (or rad) of excitation; \
+                     one frequency per frame"
                 ));
+                self.stepped_button = Some(b.rect);
+                if b.clicked() {
+                    self.start_stepped(&live.scenario);
+                }
+                if let Some(st) = &self.stepped {
+                    let why = match (&st.error, st.cancelled) {
+                        (Some(e), _) => format!("stopped: {e}"),
+                        (None, true) => "cancelled".into(),
+                        _ => "done".into(),
+                    };
+                    ui.label(format!(
+                        "stepped sines: {} of {} frequencies, {why}",
+                        st.points.len(),
+                        st.fs.len()
+                    ));
+                }
             }
         });
-        let h = ((ui.available_height() - 30.0) * 0.5).max(120.0);
-        let group = egui::Id::unique("frf x");
-        bode(
-            ui,
-            "frf magnitude",
-            &format!("magnitude [dB re 1 {unit}]"),
-            h,
-            group,
-            lin,
-            stepped,
-            |p| db(p.magnitude),
-            None,
-        );
-        bode(
-            ui,
-            "frf phase",
-            "phase [deg]",
-            h,
-            group,
-            lin,
-            stepped,
-            |p| p.phase_deg,
-            // ticks every 45 degrees, minor lines every 15
-            Some([5.0, 15.0, 45.0]),
-        );
     }
 
     /// The view's state for the test hooks.
@@ -393,6 +331,89 @@ impl FrfView {
             })),
         })
     }
+}
+
+/// The view's title and what it computes.
+fn title_row(ui: &mut egui::Ui) {
+    ui.horizontal_wrapped(|ui| {
+        ui.heading("frequency response");
+        ui.label(
+            egui::RichText::new(
+                "from the linearised model (dampers as equivalent viscous ones at 0.02 m/s), \
+                 or from stepped sines of the full model (as `mrarm frf [--nonlinear]`)",
+            )
+            .small(),
+        );
+    });
+}
+
+/// The unit of the response `output` to `input`: rad or m over rad or m.
+fn response_unit(output: &str, input: Input) -> &'static str {
+    match (output, input) {
+        ("q1" | "q2" | "theta", Input::Theta) => "rad/rad",
+        ("q1" | "q2" | "theta", _) => "rad/m",
+        (_, Input::Theta) => "m/rad",
+        _ => "m/m",
+    }
+}
+
+/// The legend, outside the plots: the linear response, the stepped sines measured so far, and
+/// the linear response's peak in `unit`.
+fn legend_row(ui: &mut egui::Ui, lin: &[FrfPoint], stepped: &[FrfPoint], unit: &str) {
+    ui.horizontal_wrapped(|ui| {
+        crate::views::analysis::legend_item(
+            ui,
+            LINEAR,
+            format!("linear ({} points)", lin.len()),
+            false,
+        );
+        if !stepped.is_empty() {
+            crate::views::analysis::legend_item(
+                ui,
+                STEPPED,
+                format!("stepped sines ({})", stepped.len()),
+                true,
+            );
+        }
+        if let Some(p) = peak(lin) {
+            ui.label(format!(
+                "peak {:.1} dB ({:.3} {unit}) at {:.2} Hz",
+                db(p.magnitude),
+                p.magnitude,
+                p.f
+            ));
+        }
+    });
+}
+
+/// The Bode plots, magnitude over phase, sharing the frequency axis and half the height left
+/// each: the linear response as a line, the stepped sines as points.
+fn bode_plots(ui: &mut egui::Ui, lin: &[FrfPoint], stepped: &[FrfPoint], unit: &str) {
+    let h = ((ui.available_height() - 30.0) * 0.5).max(120.0);
+    let group = egui::Id::unique("frf x");
+    bode(
+        ui,
+        "frf magnitude",
+        &format!("magnitude [dB re 1 {unit}]"),
+        h,
+        group,
+        lin,
+        stepped,
+        |p| db(p.magnitude),
+        None,
+    );
+    bode(
+        ui,
+        "frf phase",
+        "phase [deg]",
+        h,
+        group,
+        lin,
+        stepped,
+        |p| p.phase_deg,
+        // ticks every 45 degrees, minor lines every 15
+        Some([5.0, 15.0, 45.0]),
+    );
 }
 
 /// The point of largest magnitude.

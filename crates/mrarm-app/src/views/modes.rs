@@ -8,15 +8,14 @@
 
 use crate::live::runner::LiveSim;
 use eframe::egui;
+use mrarm_core::analysis::linear::EQUIVALENT_VELOCITY;
 use mrarm_core::analysis::linear::{
     linear_model, linearize, modes, scenario_equivalent_damping, Mode,
 };
+use mrarm_core::column_names as col;
 use mrarm_core::plant::Sample;
 use mrarm_core::{Model, Scenario, Simulation};
 use std::sync::Arc;
-
-/// Rod-speed amplitude of the equivalent viscous dampers [m/s]: `mrarm modes`'s default.
-pub const VELOCITY: f64 = 0.02;
 
 /// The animation shows every mode at this period [s], whatever its frequency, so that a 20 Hz
 /// wheel-hop mode can be followed as well as a 2 Hz pitch mode.
@@ -83,14 +82,14 @@ pub fn compute(
     fixed_hull: bool,
     read: mrarm_core::plant::model::ReadFile,
 ) -> Result<ModesResult, mrarm_core::SimError> {
-    let model = linear_model(s, VELOCITY, fixed_hull, read)?;
+    let model = linear_model(s, EQUIVALENT_VELOCITY, fixed_hull, read)?;
     let lin = linearize(&model)?;
     let ms = modes(&lin)?;
     let rest = Simulation::new(model.clone()).sample();
     Ok(ModesResult {
         names: lin.names,
         modes: ms,
-        c_eq: scenario_equivalent_damping(s, VELOCITY),
+        c_eq: scenario_equivalent_damping(s, EQUIVALENT_VELOCITY),
         model: Arc::new(model),
         rest,
     })
@@ -132,10 +131,10 @@ impl ModesView {
     pub fn ui(&mut self, ui: &mut egui::Ui, live: &LiveSim) {
         ui.heading("natural modes");
         ui.label(
-            egui::RichText::new(
+            egui::RichText::new(format!(
                 "linearised at the static equilibrium, each damper as its equivalent viscous \
-                 damper at 0.02 m/s rod speed (as `mrarm modes`)",
-            )
+                 damper at {EQUIVALENT_VELOCITY} m/s rod speed (as `mrarm modes`)"
+            ))
             .small(),
         );
         // the two-mass oscillator has no arm to hold on a still hull
@@ -288,7 +287,7 @@ pub fn pose(model: &Model, rest: &Sample, names: &[String], disp: &[f64]) -> Sam
             .map(|i| disp[i])
             .unwrap_or(0.0)
     };
-    let (z, theta) = (of("z"), of("theta"));
+    let (z, theta) = (of("z"), of(col::THETA));
     let [ax, az] = model.chassis.hinge;
     s.z_hull = rest.z_hull + z;
     s.theta = rest.theta + theta;
@@ -298,9 +297,9 @@ pub fn pose(model: &Model, rest: &Sample, names: &[String], disp: &[f64]) -> Sam
         s.z_w[i] = rest.z_w[i] + of(&format!("z_w{}", i + 1));
     }
     let (q1, q2) = if model.plant.has_arm() {
-        (of("q1"), of("q2"))
+        (of(col::Q1), of(col::Q2))
     } else {
-        (of("z_s"), of("z_u"))
+        (of(col::Z_S), of(col::Z_U))
     };
     s.q = [rest.q[0] + q1, rest.q[1] + q2];
     s.r = [0.0, 0.0];

@@ -18,7 +18,8 @@ use crate::views::sweep_web_workers as backend;
 use eframe::egui;
 use mrarm_core::analysis::sweep::keys::{axis, sweep_keys, sweep_metrics, MAX_AXIS_POINTS};
 use mrarm_core::analysis::sweep::table::SweepTable;
-use mrarm_core::analysis::sweep::{Axis, METRICS};
+use mrarm_core::analysis::sweep::Axis;
+use mrarm_core::run::summary_metrics;
 use mrarm_core::scenario::registry;
 use mrarm_core::{Scenario, SimResult};
 use web_time::Instant;
@@ -102,7 +103,7 @@ impl Default for SweepView {
                     n: 5,
                 },
             ],
-            metric: "rms_dC".into(),
+            metric: summary_metrics::RMS_D_C.into(),
             table: None,
             job: None,
             started: None,
@@ -123,10 +124,7 @@ impl Default for SweepView {
 
 /// How a metric is shown: lengths in mm, the rest in SI.
 pub fn shown(metric: &str) -> MetricShown {
-    let unit = METRICS
-        .iter()
-        .find(|(n, _)| *n == metric)
-        .map_or("", |m| m.1);
+    let unit = summary_metrics::find(metric).map_or("", |m| m.unit);
     let (scale, unit) = if unit == "m" {
         (1e3, "mm")
     } else {
@@ -167,7 +165,7 @@ impl SweepView {
                 return;
             }
         };
-        if !METRICS.iter().any(|(n, _)| *n == self.metric) {
+        if summary_metrics::find(&self.metric).is_none() {
             self.error = Some(format!("`{}` is not a summary metric", self.metric));
             return;
         }

@@ -28,13 +28,13 @@ pub struct DamperArgs {
     #[arg(allow_negative_numbers = true, long)]
     pub voltage: Option<f64>,
     /// Stroke amplitude [m].
-    #[arg(allow_negative_numbers = true, long, default_value_t = 0.015)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = StrokeTest::default().amplitude)]
     pub amplitude: f64,
     /// Stroke frequency [Hz].
-    #[arg(allow_negative_numbers = true, long, default_value_t = 2.5)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = StrokeTest::default().frequency)]
     pub frequency: f64,
     /// Number of cycles.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = StrokeTest::default().cycles)]
     pub cycles: u32,
     /// Take the damper's parameters from this scenario (file or preset name).
     #[arg(long)]
@@ -74,7 +74,7 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
         frequency: a.frequency,
         cycles: a.cycles,
         current,
-        points_per_cycle: 400,
+        ..StrokeTest::default()
     };
     test.check()?;
     if !a.currents.is_empty() {

@@ -3,6 +3,7 @@
 use crate::choice::FluidArg;
 use crate::files::{csv_text, write_file};
 use crate::table::{format_table, num};
+use mrarm_core::damper::fluid::CURVE_H_MAX;
 
 use clap::Args;
 use mrarm_core::error::{SimError, SimResult};
@@ -16,7 +17,7 @@ pub struct FluidArgs {
     #[arg(long, value_enum, default_value = "MRF-132DG")]
     pub fluid: FluidArg,
     /// Highest field [A/m].
-    #[arg(allow_negative_numbers = true, long, default_value_t = 300e3)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = CURVE_H_MAX)]
     pub h_max: f64,
     /// Write the curve here (CSV columns H [A/m], tau_y [Pa]).
     #[arg(long)]

@@ -9,6 +9,7 @@ pub(crate) mod identify;
 pub(crate) mod keys;
 pub(crate) mod laws;
 pub(crate) mod modes;
+pub(crate) mod outputs;
 pub(crate) mod presets;
 pub mod report;
 pub mod report_step;

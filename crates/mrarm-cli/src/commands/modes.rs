@@ -2,6 +2,7 @@
 
 use crate::files::load_scenario;
 use clap::Args;
+use mrarm_core::analysis::linear::EQUIVALENT_VELOCITY;
 use mrarm_core::analysis::linear::{linear_model, linearize, modes, scenario_equivalent_damping};
 use mrarm_core::error::SimResult;
 
@@ -14,7 +15,7 @@ pub struct ModesArgs {
     #[arg(long)]
     pub fixed_hull: bool,
     /// Rod-speed amplitude at which MR dampers are replaced by equivalent viscous ones [m/s].
-    #[arg(allow_negative_numbers = true, long, default_value_t = 0.02)]
+    #[arg(allow_negative_numbers = true, long, default_value_t = EQUIVALENT_VELOCITY)]
     pub velocity: f64,
     /// Print JSON instead of a table.
     #[arg(long)]

@@ -7,6 +7,7 @@ use mrarm_core::error::SimResult;
 use mrarm_core::plant::Sample;
 use mrarm_core::run as sim_run;
 use mrarm_core::run::metrics::Summary;
+use mrarm_core::run::summary_metrics as metric_names;
 
 use std::path::PathBuf;
 
@@ -88,7 +89,7 @@ pub fn summary_table(s: &Summary) -> String {
                 "m/s^2  (sprung mass)".to_string(),
             ),
             (
-                "F_zef".into(),
+                metric_names::F_ZEF.into(),
                 num(s.f_zef.unwrap_or(0.0)),
                 "N  (tyre load fluctuation, eq. 1)".into(),
             ),
@@ -137,12 +138,12 @@ pub fn summary_table(s: &Summary) -> String {
     ];
     match s.f_zef {
         Some(f) => rows.push((
-            "F_zef".into(),
+            metric_names::F_ZEF.into(),
             num(f),
             "N  (track load fluctuation, eq. 1)".into(),
         )),
         None => rows.push((
-            "F_zef".into(),
+            metric_names::F_ZEF.into(),
             "-".into(),
             "(prescribed motion: no chassis loads)".into(),
         )),

@@ -5,6 +5,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use mrarm_core::analysis::sweep::{grid, metric, point_overrides, run_points, Axis};
 use mrarm_core::error::{SimError, SimResult};
+use mrarm_core::run::summary_metrics as metric_names;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
@@ -17,7 +18,7 @@ pub struct SweepArgs {
     #[arg(long = "param", required = true)]
     pub params: Vec<String>,
     /// Metrics to report, comma-separated summary names (e.g. rms_dC,F_zef).
-    #[arg(long, value_delimiter = ',', default_value = "rms_dC")]
+    #[arg(long, value_delimiter = ',', default_value = metric_names::RMS_D_C)]
     pub metric: Vec<String>,
     /// Write the results here (CSV: the keys, the metrics, then `error`, empty where the point ran);
     /// otherwise print them.

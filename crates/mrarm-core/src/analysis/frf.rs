@@ -4,31 +4,131 @@
 //! Inputs: `z_A` and `theta` move hinge A of an arm on an otherwise still hull (prescribed base
 //! motion); `road` drives the chassis (or the quarter car), each wheel seeing the road later by
 //! its distance behind the front wheel over the speed. Outputs are the linear combinations of the
-//! coordinates named in [`OUTPUTS`], in the hull frame.
+//! coordinates named by [`output_names`], in the hull frame.
 
 use crate::analysis::linear::{linear_model, linearize, response};
 use crate::error::{SimError, SimResult};
 use crate::numerics::math::Libm;
 use crate::plant::model::{Model, ReadFile};
-use crate::plant::Sample;
 use crate::plant::{rhs, Probe};
 use crate::run::Simulation;
 use crate::scenario::{ProfileKind, Scenario};
 use crate::state::MAX_STATES;
 use nalgebra::{Complex, DVector};
 
-/// The output names `frf --output` accepts.
-pub const OUTPUTS: &[&str] = &[
-    "dC_z", "dC_x", "dB_z", "dB_x", "q1", "q2", "z", "theta", "z_s", "z_u",
+/// Where a frequency-response output exists.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Exists {
+    /// On the robot's arm, on a still hull or a moving one.
+    Arm,
+    /// On the robot's hull, which only the road moves.
+    MovingHull,
+    /// On the two-mass oscillator.
+    Oscillator,
+}
+
+/// One output a frequency response can have: a linear combination of the linear model's
+/// coordinates (its name is the coordinate's or the output column's), and the output column
+/// that the stepped-sine runs read (its unit is the response's numerator).
+#[derive(Clone, Copy, Debug)]
+struct FrfOutput {
+    name: &'static str,
+    column: &'static str,
+    exists: Exists,
+}
+
+/// Every frequency-response output, in the order the command line and the app list them.
+const FRF_OUTPUTS: &[FrfOutput] = &[
+    FrfOutput {
+        name: "dC_z",
+        column: "dC_z",
+        exists: Exists::Arm,
+    },
+    FrfOutput {
+        name: "dC_x",
+        column: "dC_x",
+        exists: Exists::Arm,
+    },
+    FrfOutput {
+        name: "dB_z",
+        column: "dB_z",
+        exists: Exists::Arm,
+    },
+    FrfOutput {
+        name: "dB_x",
+        column: "dB_x",
+        exists: Exists::Arm,
+    },
+    FrfOutput {
+        name: "q1",
+        column: "q1",
+        exists: Exists::Arm,
+    },
+    FrfOutput {
+        name: "q2",
+        column: "q2",
+        exists: Exists::Arm,
+    },
+    // the hull's heave coordinate of the linear model is `z`; its output column `z_hull`
+    FrfOutput {
+        name: "z",
+        column: "z_hull",
+        exists: Exists::MovingHull,
+    },
+    FrfOutput {
+        name: "theta",
+        column: "theta",
+        exists: Exists::MovingHull,
+    },
+    FrfOutput {
+        name: "z_s",
+        column: "z_s",
+        exists: Exists::Oscillator,
+    },
+    FrfOutput {
+        name: "z_u",
+        column: "z_u",
+        exists: Exists::Oscillator,
+    },
 ];
 
-/// The outputs of the robot when the hull moves (road input).
-const ROBOT_OUTPUTS: &[&str] = &["dC_z", "dC_x", "dB_z", "dB_x", "q1", "q2", "z", "theta"];
-/// The outputs of the robot's arm on a still hull (`z_A`, `theta` inputs: the hull's own
-/// coordinates are then the input or zero).
-const ARM_OUTPUTS: &[&str] = &["dC_z", "dC_x", "dB_z", "dB_x", "q1", "q2"];
-/// The outputs of the two-mass oscillator.
-const OSCILLATOR_OUTPUTS: &[&str] = &["z_s", "z_u"];
+/// The output names `frf --output` accepts, over every model.
+pub fn output_names() -> Vec<&'static str> {
+    FRF_OUTPUTS.iter().map(|o| o.name).collect()
+}
+
+fn frf_output(name: &str) -> SimResult<&'static FrfOutput> {
+    FRF_OUTPUTS
+        .iter()
+        .find(|o| o.name == name)
+        .ok_or_else(|| SimError::invalid("--output", name, output_names().join(", ")))
+}
+
+/// The outputs the scenario's model has for `input`, in [`output_names`]' order; none where the
+/// model lacks the input (`z_A` and `theta` move hinge A of an arm).
+pub fn outputs_for(s: &Scenario, input: Input) -> Vec<&'static str> {
+    let has_arm = crate::plant::Plant::of(s).has_arm();
+    if !has_arm && input.fixed_hull() {
+        return Vec::new();
+    }
+    FRF_OUTPUTS
+        .iter()
+        .filter(|o| match o.exists {
+            Exists::Arm => has_arm,
+            Exists::MovingHull => has_arm && !input.fixed_hull(),
+            Exists::Oscillator => !has_arm,
+        })
+        .map(|o| o.name)
+        .collect()
+}
+
+/// The unit of the response from `input` to `output` (`"m/m"`, `"rad/m"`, ...): the output
+/// column's unit over the input's.
+pub fn transfer_unit(output: &str, input: Input) -> SimResult<String> {
+    let o = frf_output(output)?;
+    let unit = crate::plant::column_unit(o.column).unwrap_or("");
+    Ok(format!("{unit}/{}", input.unit()))
+}
 
 /// Checks that the scenario's model has `input` and `output`: `z_A` and `theta` move hinge A of
 /// an arm, which the two-mass oscillator does not have; each model has its own outputs. The error
@@ -48,11 +148,7 @@ pub fn check_input_output(s: &Scenario, input: Input, output: &str) -> SimResult
             ),
         ));
     }
-    let outputs = match (has_arm, input.fixed_hull()) {
-        (false, _) => OSCILLATOR_OUTPUTS,
-        (true, true) => ARM_OUTPUTS,
-        (true, false) => ROBOT_OUTPUTS,
-    };
+    let outputs = outputs_for(s, input);
     if !outputs.contains(&output) {
         let hull = if has_arm && input.fixed_hull() {
             format!(" with input {} (the hull is held still)", input.name())
@@ -69,6 +165,34 @@ pub fn check_input_output(s: &Scenario, input: Input, output: &str) -> SimResult
         ));
     }
     Ok(())
+}
+
+/// The frequency response's settings that `mrarm frf`, the app's FRF view and the Python
+/// package default to.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrfOptions {
+    /// Lowest frequency [Hz].
+    pub fmin: f64,
+    /// Highest frequency [Hz].
+    pub fmax: f64,
+    /// Number of frequencies, log-spaced.
+    pub points: usize,
+    /// Excitation amplitude of the stepped sines [m, or rad for `theta`].
+    pub amplitude: f64,
+    /// Rod speed for the dampers' equivalent viscous coefficients of the linear response [m/s].
+    pub velocity: f64,
+}
+
+impl Default for FrfOptions {
+    fn default() -> Self {
+        FrfOptions {
+            fmin: 0.5,
+            fmax: 30.0,
+            points: 60,
+            amplitude: 0.002,
+            velocity: crate::analysis::linear::EQUIVALENT_VELOCITY,
+        }
+    }
 }
 
 /// Excitation of a frequency response.
@@ -101,6 +225,14 @@ impl Input {
             .into_iter()
             .find(|i| i.name() == s)
             .ok_or_else(|| SimError::invalid("--input", s, "z_A, theta or road"))
+    }
+
+    /// Its unit: `m` for `z_A` and the road, `rad` for `theta`.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Input::Theta => "rad",
+            Input::ZA | Input::Road => "m",
+        }
     }
 
     /// Whether the arm sits on a still hull for this input.
@@ -150,7 +282,13 @@ fn output_row(model: &Model, names: &[String], output: &str) -> SimResult<Vec<f6
                 set(&mut c, "q2", j2[comp])?;
             }
         }
-        _ => return Err(SimError::invalid("--output", output, OUTPUTS.join(", "))),
+        _ => {
+            return Err(SimError::invalid(
+                "--output",
+                output,
+                output_names().join(", "),
+            ))
+        }
     }
     Ok(c)
 }
@@ -259,21 +397,6 @@ pub fn linear_frf(
     Ok(out)
 }
 
-/// The output quantity of a sample.
-fn output_of(s: &Sample, output: &str) -> f64 {
-    match output {
-        "dC_z" => s.d_c[1],
-        "dC_x" => s.d_c[0],
-        "dB_z" => s.d_b[1],
-        "dB_x" => s.d_b[0],
-        "q1" | "z_s" => s.q[0],
-        "q2" | "z_u" => s.q[1],
-        "z" => s.z_hull,
-        "theta" => s.theta,
-        _ => f64::NAN,
-    }
-}
-
 /// The response from stepped-sine runs of the full model: for each frequency, `settle` s and then
 /// 10 cycles of excitation with amplitude `amplitude` [m or rad]; the output's fundamental by a
 /// single-frequency Fourier sum over the last 10 cycles.
@@ -285,9 +408,7 @@ pub fn nonlinear_frf(
     amplitude: f64,
     read: ReadFile,
 ) -> SimResult<Vec<FrfPoint>> {
-    if !OUTPUTS.contains(&output) {
-        return Err(SimError::invalid("--output", output, OUTPUTS.join(", ")));
-    }
+    let column_name = frf_output(output)?.column;
     check_input_output(s, input, output)?;
     if !(amplitude.is_finite() && amplitude > 0.0 && amplitude <= 0.1) {
         return Err(SimError::invalid(
@@ -364,11 +485,17 @@ pub fn nonlinear_frf(
                 read(p)
             }
         })?;
+        let column = model
+            .plant
+            .columns(&model)
+            .into_iter()
+            .find(|c| c.name == column_name)
+            .ok_or_else(|| SimError::invalid("--output", output, output_names().join(", ")))?;
         let mut sim = Simulation::new(model);
         let (mut re, mut im, mut n) = (0.0, 0.0, 0usize);
         sim.advance(duration, &mut |x| {
             if x.t >= settle - 1e-12 && x.t < duration - 1e-9 {
-                let y = output_of(x, output);
+                let y = column.value(x);
                 re += y * (w * x.t + phase0).lsin();
                 im += y * (w * x.t + phase0).lcos();
                 n += 1;

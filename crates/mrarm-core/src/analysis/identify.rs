@@ -6,7 +6,7 @@
 //! decrement and by an exponential fit to the peaks (both biased once the decay runs into the
 //! noise floor, which is why the full fit is primary).
 
-use crate::analysis::decay_fit::fit_decay;
+use crate::analysis::decay_fit::{fit_decay, DecayFit};
 use crate::error::{SimError, SimResult};
 use crate::numerics::math::Libm;
 use rustfft::{num_complex::Complex, FftPlanner};
@@ -96,13 +96,61 @@ pub fn joint_a_equivalent(arm: &crate::scenario::Arm, id: &Identified) -> JointE
 
 /// Identifies the dominant oscillation of `x` sampled at times `t` (uniform spacing).
 pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
+    let dt = uniform_step(t, x)?;
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let y: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    let fft_f = fft_peak(&y, dt);
+    // the decay starts at the largest excursion
+    let start = (0..n)
+        .max_by(|&i, &j| y[i].abs().total_cmp(&y[j].abs()))
+        .unwrap_or(0);
+    let used = decay_peaks(t, &y, start, dt, fft_f)?;
+    let periods = PeakPeriods::of(&used);
+    let envelope = Envelope::of(&used, periods.wd);
+    let (fit, warning) = fit_mode(t, x, start, envelope.sigma, fft_f)?;
+    let (zeta, zeta_sd) = fit.zeta();
+    let (f_fit, f_sd) = fit.damped_frequency();
+    let (fn_fit, fn_sd) = fit.natural_frequency();
+    Ok(Identified {
+        zeta,
+        zeta_sd,
+        frequency_hz: f_fit,
+        frequency_sd_hz: f_sd,
+        natural_frequency_hz: fn_fit,
+        natural_frequency_sd_hz: fn_sd,
+        amplitude: fit.p[0].lhypot(fit.p[1]),
+        offset: fit.p[2],
+        residual_rms: fit.residual_rms,
+        residual_correlation: fit.residual_correlation,
+        explained_variance: fit.explained,
+        fit_from: t[start],
+        warning,
+        fft_frequency_hz: fft_f,
+        damped_frequency_hz: periods.fd,
+        damped_frequency_sd_hz: periods.sd_tp / (periods.tp * periods.tp),
+        zeta_log_decrement: periods.zeta_ld,
+        zeta_envelope: envelope.zeta,
+        zeta_envelope_sd: envelope.dzeta * envelope.sd_sigma,
+        peaks: used.len(),
+    })
+}
+
+/// The error of a record that cannot be identified, saying why.
+fn signal_error(message: String) -> SimError {
+    SimError::Data {
+        file: "signal".into(),
+        line: None,
+        message,
+    }
+}
+
+/// The sampling step [s] of a record of at least 16 samples `x` at the uniformly spaced,
+/// increasing times `t` [s].
+fn uniform_step(t: &[f64], x: &[f64]) -> SimResult<f64> {
     let n = x.len();
     if n < 16 || t.len() != n {
-        return Err(SimError::Data {
-            file: "signal".into(),
-            line: None,
-            message: format!("need at least 16 samples, found {n}"),
-        });
+        return Err(signal_error(format!("need at least 16 samples, found {n}")));
     }
     let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
     if dt.is_nan()
@@ -110,16 +158,18 @@ pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
         || t.windows(2)
             .any(|w| ((w[1] - w[0]) - dt).abs() > 1e-6 * dt.max(1e-12) + 1e-9)
     {
-        return Err(SimError::Data {
-            file: "signal".into(),
-            line: None,
-            message: "the time column must be uniformly spaced and increasing".into(),
-        });
+        return Err(signal_error(
+            "the time column must be uniformly spaced and increasing".into(),
+        ));
     }
-    let mean = x.iter().sum::<f64>() / n as f64;
-    let y: Vec<f64> = x.iter().map(|v| v - mean).collect();
+    Ok(dt)
+}
 
-    // FFT peak
+/// The frequency [Hz] of the FFT peak of the record `y` without its mean, sampled every `dt`
+/// [s]: Hann window, zero-padded to at least four times its length, parabolic interpolation of
+/// the log magnitude.
+fn fft_peak(y: &[f64], dt: f64) -> f64 {
+    let n = y.len();
     let m = (4 * n).next_power_of_two();
     let mut buf: Vec<Complex<f64>> = (0..m)
         .map(|i| {
@@ -147,12 +197,20 @@ pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
     } else {
         0.0
     };
-    let fft_f = (k as f64 + offset) / (m as f64 * dt);
+    (k as f64 + offset) / (m as f64 * dt)
+}
 
-    // peaks of the decay after the largest excursion
-    let start = (0..n)
-        .max_by(|&i, &j| y[i].abs().total_cmp(&y[j].abs()))
-        .unwrap_or(0);
+/// The peaks `(time [s], height)` of the decay of `y` (the record at times `t` [s], without
+/// its mean, sampled every `dt` [s]) after its largest excursion at sample `start`, down to
+/// 5 % of the first, for the dominant frequency `fft_f` [Hz]; at least three.
+fn decay_peaks(
+    t: &[f64],
+    y: &[f64],
+    start: usize,
+    dt: f64,
+    fft_f: f64,
+) -> SimResult<Vec<(f64, f64)>> {
+    let n = y.len();
     // a peak is the largest sample within a quarter period either side (robust to noise)
     let half = ((0.25 / (fft_f * dt)).round() as usize).max(1);
     let mut peaks: Vec<(f64, f64)> = vec![];
@@ -175,75 +233,126 @@ pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
         .take_while(|p| p.1 > 0.05 * first)
         .collect();
     if used.len() < 3 {
-        return Err(SimError::Data {
-            file: "signal".into(),
-            line: None,
-            message: format!(
-                "found {} usable peaks of a decay; need at least 3",
-                used.len()
-            ),
-        });
+        return Err(signal_error(format!(
+            "found {} usable peaks of a decay; need at least 3",
+            used.len()
+        )));
     }
-    let np = used.len();
-    let periods: Vec<f64> = used.windows(2).map(|w| w[1].0 - w[0].0).collect();
-    let tp = periods.iter().sum::<f64>() / periods.len() as f64;
-    let sd_tp = if periods.len() > 1 {
-        (periods.iter().map(|p| (p - tp).powi(2)).sum::<f64>() / (periods.len() - 1) as f64).sqrt()
-            / (periods.len() as f64).sqrt()
-    } else {
-        0.0
-    };
-    let fd = 1.0 / tp;
-    let wd = std::f64::consts::TAU * fd;
-    let delta = (used[0].1 / used[np - 1].1).lln() / (np - 1) as f64;
-    let zeta_ld = delta / (4.0 * std::f64::consts::PI.powi(2) + delta * delta).sqrt();
-    // ln a = c0 - sigma t, weighted by a^2 (noise of ln a grows as 1/a)
-    let wsum: f64 = used.iter().map(|p| p.1 * p.1).sum();
-    let tm = used.iter().map(|p| p.1 * p.1 * p.0).sum::<f64>() / wsum;
-    let lm = used.iter().map(|p| p.1 * p.1 * p.1.lln()).sum::<f64>() / wsum;
-    let sxx: f64 = used.iter().map(|p| p.1 * p.1 * (p.0 - tm).powi(2)).sum();
-    let sxy: f64 = used
-        .iter()
-        .map(|p| p.1 * p.1 * (p.0 - tm) * (p.1.lln() - lm))
-        .sum();
-    let sigma = -sxy / sxx;
-    let resid: f64 = used
-        .iter()
-        .map(|p| p.1 * p.1 * (p.1.lln() - lm + sigma * (p.0 - tm)).powi(2))
-        .sum();
-    let sd_sigma = if np > 2 {
-        (resid / (np - 2) as f64 / sxx).sqrt()
-    } else {
-        0.0
-    };
-    let zeta_env = sigma / (sigma * sigma + wd * wd).sqrt();
-    let dzeta = wd * wd / (sigma * sigma + wd * wd).lpowf(1.5);
+    Ok(used)
+}
 
-    // the primary estimate: one damped mode with offset, fitted to every sample of the window
+/// The decay's mean period and logarithmic decrement, from its peaks.
+struct PeakPeriods {
+    /// Mean period between the peaks [s].
+    tp: f64,
+    /// Its standard uncertainty [s].
+    sd_tp: f64,
+    /// Damped frequency [Hz].
+    fd: f64,
+    /// Damped angular frequency [rad/s].
+    wd: f64,
+    /// Damping ratio from the logarithmic decrement between the first and last peak [-].
+    zeta_ld: f64,
+}
+
+impl PeakPeriods {
+    /// The periods and the decrement of the peaks `used` (`(time [s], height)`, at least three).
+    fn of(used: &[(f64, f64)]) -> PeakPeriods {
+        let np = used.len();
+        let periods: Vec<f64> = used.windows(2).map(|w| w[1].0 - w[0].0).collect();
+        let tp = periods.iter().sum::<f64>() / periods.len() as f64;
+        let sd_tp = if periods.len() > 1 {
+            (periods.iter().map(|p| (p - tp).powi(2)).sum::<f64>() / (periods.len() - 1) as f64)
+                .sqrt()
+                / (periods.len() as f64).sqrt()
+        } else {
+            0.0
+        };
+        let fd = 1.0 / tp;
+        let wd = std::f64::consts::TAU * fd;
+        let delta = (used[0].1 / used[np - 1].1).lln() / (np - 1) as f64;
+        let zeta_ld = delta / (4.0 * std::f64::consts::PI.powi(2) + delta * delta).sqrt();
+        PeakPeriods {
+            tp,
+            sd_tp,
+            fd,
+            wd,
+            zeta_ld,
+        }
+    }
+}
+
+/// The decay rate of the peaks' envelope and the damping ratio it gives.
+struct Envelope {
+    /// Decay rate sigma [1/s].
+    sigma: f64,
+    /// Its standard uncertainty from the fit's residuals [1/s].
+    sd_sigma: f64,
+    /// Damping ratio `sigma / sqrt(sigma^2 + w_d^2)` [-].
+    zeta: f64,
+    /// The damping ratio's derivative by sigma [s].
+    dzeta: f64,
+}
+
+impl Envelope {
+    /// A least-squares fit of `ln a = c0 - sigma t` to the peaks `used` (`(time [s], height
+    /// a)`), weighted by `a^2` (the noise of `ln a` grows as `1/a`), at the damped angular
+    /// frequency `wd` [rad/s].
+    fn of(used: &[(f64, f64)], wd: f64) -> Envelope {
+        let np = used.len();
+        let wsum: f64 = used.iter().map(|p| p.1 * p.1).sum();
+        let tm = used.iter().map(|p| p.1 * p.1 * p.0).sum::<f64>() / wsum;
+        let lm = used.iter().map(|p| p.1 * p.1 * p.1.lln()).sum::<f64>() / wsum;
+        let sxx: f64 = used.iter().map(|p| p.1 * p.1 * (p.0 - tm).powi(2)).sum();
+        let sxy: f64 = used
+            .iter()
+            .map(|p| p.1 * p.1 * (p.0 - tm) * (p.1.lln() - lm))
+            .sum();
+        let sigma = -sxy / sxx;
+        let resid: f64 = used
+            .iter()
+            .map(|p| p.1 * p.1 * (p.1.lln() - lm + sigma * (p.0 - tm)).powi(2))
+            .sum();
+        let sd_sigma = if np > 2 {
+            (resid / (np - 2) as f64 / sxx).sqrt()
+        } else {
+            0.0
+        };
+        Envelope {
+            sigma,
+            sd_sigma,
+            zeta: sigma / (sigma * sigma + wd * wd).sqrt(),
+            dzeta: wd * wd / (sigma * sigma + wd * wd).lpowf(1.5),
+        }
+    }
+}
+
+/// The primary estimate: one damped mode with offset, fitted to every sample of the record `x`
+/// at times `t` [s] from sample `start` on, started from the FFT peak `fft_f` [Hz] (robust to
+/// noise peaks) and the envelope's decay rate `sigma` [1/s]; with a warning where the residual
+/// is correlated, and an error where the mode also explains too little of the record.
+fn fit_mode(
+    t: &[f64],
+    x: &[f64],
+    start: usize,
+    sigma: f64,
+    fft_f: f64,
+) -> SimResult<(DecayFit, Option<String>)> {
     let tau: Vec<f64> = t[start..].iter().map(|v| v - t[start]).collect();
-    // start from the FFT peak (robust to noise peaks) and the envelope's decay rate
     let w0 = std::f64::consts::TAU * fft_f;
-    let fit = fit_decay(&tau, &x[start..], sigma.max(0.0), w0).ok_or_else(|| SimError::Data {
-        file: "signal".into(),
-        line: None,
-        message: "the least-squares fit of a damped mode did not converge".into(),
+    let fit = fit_decay(&tau, &x[start..], sigma.max(0.0), w0).ok_or_else(|| {
+        signal_error("the least-squares fit of a damped mode did not converge".into())
     })?;
-    let (zeta, zeta_sd) = fit.zeta();
-    let (f_fit, f_sd) = fit.damped_frequency();
-    let (fn_fit, fn_sd) = fit.natural_frequency();
     let correlated = fit.residual_correlation > MAX_RESIDUAL_CORRELATION;
     if correlated && fit.explained < MIN_EXPLAINED {
-        return Err(SimError::Data {
-            file: "signal".into(),
-            line: None,
-            message: format!(
-                "the record is not one damped mode: the best single-mode fit ({f_fit:.3} Hz) explains only {:.0} % \
-                 of its variance and leaves a correlated residual (lag-1 correlation {:.2}); filter the record \
-                 around one mode first",
-                100.0 * fit.explained,
-                fit.residual_correlation
-            ),
-        });
+        let (f_fit, _) = fit.damped_frequency();
+        return Err(signal_error(format!(
+            "the record is not one damped mode: the best single-mode fit ({f_fit:.3} Hz) explains only {:.0} % \
+             of its variance and leaves a correlated residual (lag-1 correlation {:.2}); filter the record \
+             around one mode first",
+            100.0 * fit.explained,
+            fit.residual_correlation
+        )));
     }
     let warning = correlated.then(|| {
         format!(
@@ -253,26 +362,5 @@ pub fn identify(t: &[f64], x: &[f64]) -> SimResult<Identified> {
             100.0 * fit.explained
         )
     });
-    Ok(Identified {
-        zeta,
-        zeta_sd,
-        frequency_hz: f_fit,
-        frequency_sd_hz: f_sd,
-        natural_frequency_hz: fn_fit,
-        natural_frequency_sd_hz: fn_sd,
-        amplitude: fit.p[0].lhypot(fit.p[1]),
-        offset: fit.p[2],
-        residual_rms: fit.residual_rms,
-        residual_correlation: fit.residual_correlation,
-        explained_variance: fit.explained,
-        fit_from: t[start],
-        warning,
-        fft_frequency_hz: fft_f,
-        damped_frequency_hz: fd,
-        damped_frequency_sd_hz: sd_tp / (tp * tp),
-        zeta_log_decrement: zeta_ld,
-        zeta_envelope: zeta_env,
-        zeta_envelope_sd: dzeta * sd_sigma,
-        peaks: np,
-    })
+    Ok((fit, warning))
 }

@@ -74,6 +74,10 @@ fn as_viscous(cfg: &DamperConfig, c: f64) -> DamperConfig {
     }
 }
 
+/// The rod speed [m/s] at which the modes and the linear frequency response take an MR damper's
+/// equivalent viscous coefficient unless told otherwise (`--velocity`).
+pub const EQUIVALENT_VELOCITY: f64 = 0.02;
+
 /// The scenario with every damper replaced by its equivalent viscous damper at rod speed `v`
 /// [m/s], on a flat road; `fixed_hull` holds the hull still (the arm alone).
 pub fn linear_scenario(s: &Scenario, v: f64, fixed_hull: bool) -> SimResult<Scenario> {

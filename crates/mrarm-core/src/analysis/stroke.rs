@@ -22,6 +22,20 @@ pub struct StrokeTest {
     pub points_per_cycle: u32,
 }
 
+impl Default for StrokeTest {
+    /// The rig's defaults (`mrarm damper`, the damper lab, `mrarm.damper_loop`): a 15 mm stroke
+    /// at 2.5 Hz (peak rod speed about 0.24 m/s), three cycles at 0 A, 400 points a cycle.
+    fn default() -> Self {
+        StrokeTest {
+            amplitude: 0.015,
+            frequency: 2.5,
+            cycles: 3,
+            current: 0.0,
+            points_per_cycle: 400,
+        }
+    }
+}
+
 impl StrokeTest {
     /// Checks the amplitude (0 < A <= 1 m), the frequency (0 < f <= 1000 Hz) and the cycles
     /// (1 to 10000); the keys in errors are the command line's.

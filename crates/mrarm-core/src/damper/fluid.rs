@@ -2,6 +2,10 @@
 
 use crate::numerics::math::Libm;
 
+/// Highest field [A/m] of a yield-stress curve as `mrarm fluid` and the damper lab plot it
+/// (past the saturation near 200 kA/m, paper Fig. 8).
+pub const CURVE_H_MAX: f64 = 300e3;
+
 /// A named magnetorheological fluid.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fluid {

@@ -94,6 +94,18 @@ pub enum DamperModel {
 }
 
 impl DamperModel {
+    /// Whether dampers of this model have a coil whose current the controller sets (the MR
+    /// dampers).
+    pub fn is_controllable(self) -> bool {
+        matches!(
+            self,
+            DamperModel::Bingham
+                | DamperModel::BoucWen
+                | DamperModel::Maxwell
+                | DamperModel::RotaryShear
+        )
+    }
+
     /// Every model, in the order the docs and the app list them.
     pub const ALL: [DamperModel; 6] = [
         DamperModel::Bingham,
@@ -222,13 +234,7 @@ impl Damper {
 
     /// Whether the damper's force depends on a coil current.
     pub fn is_controllable(&self) -> bool {
-        matches!(
-            self.kind,
-            DamperKind::Bingham(_)
-                | DamperKind::BoucWen(_)
-                | DamperKind::Maxwell(_)
-                | DamperKind::RotaryShear(_)
-        )
+        self.kind.model().is_controllable()
     }
 
     /// Whether the damper acts on its joint directly (torque against joint rate) instead of

@@ -9,6 +9,7 @@
 //! `x_A' = v - theta' (a_x sin(theta) + a_z cos(theta))`,
 //! `x_A'' = -theta'' (a_x sin(theta) + a_z cos(theta)) - theta'^2 (a_x cos(theta) - a_z sin(theta))`.
 
+use crate::column_names as col;
 use crate::error::{SimError, SimResult};
 use crate::numerics::math::Libm;
 use crate::numerics::spline::Spline;
@@ -52,9 +53,9 @@ impl Motion {
     /// Parses the CSV text; `duration` [s] must lie within the file's time span.
     pub fn parse(text: &str, file: &str, duration: f64) -> SimResult<Motion> {
         let table = parse_numeric_csv(text, file)?;
-        let t = table.increasing(file, "t")?;
-        let z = table.column(file, "z_A")?;
-        let th = table.column(file, "theta")?;
+        let t = table.increasing(file, col::T)?;
+        let z = table.column(file, col::Z_A)?;
+        let th = table.column(file, col::THETA)?;
         if t.len() < 4 {
             return Err(SimError::Data {
                 file: file.into(),
@@ -73,7 +74,7 @@ impl Motion {
                 ),
             });
         }
-        let x_a = match table.index("x_A") {
+        let x_a = match table.index(col::X_A) {
             Some(j) => Some(Spline::new(t, &table.columns[j])),
             None => None,
         };

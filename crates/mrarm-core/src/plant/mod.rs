@@ -107,6 +107,20 @@ impl Plant {
         }
     }
 
+    /// The model kind the plant simulates.
+    pub fn kind(&self) -> ModelKind {
+        match self {
+            Plant::Robot => ModelKind::Robot,
+            Plant::QuarterCar(_) => ModelKind::QuarterCar,
+        }
+    }
+
+    /// Whether the plant integrates the tracked chassis on its road wheels: the robot, unless a
+    /// measured base motion is `prescribed` in its place ([`ModelKind::has_chassis`]).
+    pub fn simulates_chassis(&self, prescribed: bool) -> bool {
+        self.kind().has_chassis() && !prescribed
+    }
+
     /// The two dampers: the arm's at A and B, or the oscillator's suspension damper and none.
     pub fn dampers(&self, s: &Scenario) -> [Damper; 2] {
         match self {
@@ -121,10 +135,11 @@ impl Plant {
     /// The state layout: the robot integrates its road-wheel stations unless the base motion is
     /// prescribed; the two-mass oscillator has `z_s, z_u` and their rates, then its damper.
     pub fn layout(&self, stations: usize, prescribed: bool) -> Layout {
-        match self {
-            Plant::Robot if !prescribed => Layout::new(stations),
-            _ => Layout::new(0),
-        }
+        Layout::new(if self.simulates_chassis(prescribed) {
+            stations
+        } else {
+            0
+        })
     }
 
     /// State rates `dy` and the probe at time `t` (see [`crate::plant::rhs`]); with
@@ -268,12 +283,21 @@ impl Plant {
 
     /// Whether the summary reports the body's acceleration (`rms_body_acc`).
     pub fn reports_body_acceleration(&self) -> bool {
-        matches!(self, Plant::QuarterCar(_))
+        self.kind().reports_body_acceleration()
     }
 
     /// Whether the plant has the arm (and so dB, dC and their metrics).
     pub fn has_arm(&self) -> bool {
-        matches!(self, Plant::Robot)
+        self.kind().has_arm()
+    }
+
+    /// The radius [m] of the wheels whose envelope of the road the plant follows: the robot's
+    /// road wheels (`chassis.wheel_radius`), the oscillator's wheel (`quarter_car.wheel_radius`).
+    pub fn wheel_radius(&self, model: &Model) -> f64 {
+        match self {
+            Plant::Robot => model.chassis.wheel_radius,
+            Plant::QuarterCar(qc) => qc.wheel_radius,
+        }
     }
 }
 
@@ -300,4 +324,13 @@ pub fn stage_rates(
     p: &mut Probe,
 ) {
     model.plant.rhs::<false>(model, t, y, cmd, dy, p)
+}
+
+/// The unit of the output column `name` of either plant (docs/model.md §12), if one has it.
+pub fn column_unit(name: &str) -> Option<&'static str> {
+    robot::columns(1)
+        .into_iter()
+        .chain(quarter_car::columns())
+        .find(|c| c.name == name)
+        .map(|c| c.unit)
 }

@@ -3,6 +3,7 @@
 //! output columns and its fastest rates. The constants live in [`crate::parts::oscillator`].
 
 use super::Probe;
+use crate::column_names as col;
 use crate::damper::{DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
 use crate::parts::control::laws::DamperView;
 use crate::parts::control::Sensors;
@@ -133,16 +134,47 @@ pub fn sample(model: &Model, state: &State, p: &Probe) -> Sample {
 /// absorbed energy.
 pub fn columns() -> Vec<Column> {
     vec![
-        Column::new("t", "s", |s| s.t),
-        Column::new("x", "m", |s| s.x_a),
-        Column::new("z_road", "m", |s| s.z_a),
-        Column::new("z_s", "m", |s| s.q[0]),
-        Column::new("z_u", "m", |s| s.q[1]),
-        Column::new("a_s", "m/s^2", |s| s.body_acc),
-        Column::new("R", "N", |s| s.r[0]),
-        Column::new("I", "A", |s| s.i[0]),
-        Column::new("T", "degC", |s| s.temperature[0]),
-        Column::new("F_z", "N", |s| s.f_z),
-        Column::new("E", "J", |s| s.energy[0]),
+        Column::time(),
+        Column::new(col::X, "m", "world x of the wheel", |s| s.x_a),
+        Column::new(
+            "z_road",
+            "m",
+            "road height under the wheel (its envelope)",
+            |s| s.z_a,
+        ),
+        Column::new(
+            "z_s",
+            "m",
+            "sprung mass's displacement from static equilibrium",
+            |s| s.q[0],
+        ),
+        Column::new(
+            "z_u",
+            "m",
+            "unsprung mass's displacement from static equilibrium",
+            |s| s.q[1],
+        ),
+        Column::new(col::A_S, "m/s^2", "acceleration of the sprung mass", |s| {
+            s.body_acc
+        }),
+        Column::new(
+            "R",
+            "N",
+            "suspension damper force, > 0 resisting extension",
+            |s| s.r[0],
+        ),
+        Column::new(col::I, "A", "effective coil current of the damper", |s| {
+            s.i[0]
+        }),
+        Column::new(col::T_DAMPER, "degC", "temperature of the damper", |s| {
+            s.temperature[0]
+        }),
+        Column::new(col::F_Z, "N", "tyre/track contact load", |s| s.f_z),
+        Column::new(
+            col::E,
+            "J",
+            "energy absorbed by the damper since t = 0",
+            |s| s.energy[0],
+        ),
     ]
 }

@@ -3,6 +3,7 @@
 //! accelerations (docs/contributing.md §3), and what the robot shows its controller and its outputs.
 
 use super::Probe;
+use crate::column_names as col;
 use crate::damper::{DAMPER_SLOTS, HOLD_MARGIN, SLOT_ENERGY, SLOT_TEMPERATURE};
 use crate::numerics::lanes::by_lanes;
 use crate::numerics::math::{at_least, Libm};
@@ -379,37 +380,128 @@ pub fn sample(model: &Model, state: &State, p: &Probe) -> Sample {
 /// road-wheel stations.
 pub fn columns(stations: usize) -> Vec<Column> {
     let mut c = vec![
-        Column::new("t", "s", |s| s.t),
-        Column::new("x_A", "m", |s| s.x_a),
-        Column::new("z_A", "m", |s| s.z_a),
-        Column::new("theta", "rad", |s| s.theta),
-        Column::new("q1", "rad", |s| s.q[0]),
-        Column::new("q2", "rad", |s| s.q[1]),
-        Column::new("B_x", "m", |s| s.b[0]),
-        Column::new("B_z", "m", |s| s.b[1]),
-        Column::new("C_x", "m", |s| s.c[0]),
-        Column::new("C_z", "m", |s| s.c[1]),
-        Column::new("dB_x", "m", |s| s.d_b[0]),
-        Column::new("dB_z", "m", |s| s.d_b[1]),
-        Column::new("dC_x", "m", |s| s.d_c[0]),
-        Column::new("dC_z", "m", |s| s.d_c[1]),
-        Column::new("R1", "N", |s| s.r[0]),
-        Column::new("R2", "N", |s| s.r[1]),
-        Column::new("R1_axial", "N", |s| s.r_axial[0]),
-        Column::new("R1_normal", "N", |s| s.r_normal[0]),
-        Column::new("R2_axial", "N", |s| s.r_axial[1]),
-        Column::new("R2_normal", "N", |s| s.r_normal[1]),
-        Column::new("I1", "A", |s| s.i[0]),
-        Column::new("I2", "A", |s| s.i[1]),
-        Column::new("T1", "degC", |s| s.temperature[0]),
-        Column::new("T2", "degC", |s| s.temperature[1]),
-        Column::new("F_z", "N", |s| s.f_z),
+        Column::time(),
+        Column::new(col::X_A, "m", "world x of hinge A", |s| s.x_a),
+        Column::new(
+            "z_A",
+            "m",
+            "displacement of hinge A from its static height",
+            |s| s.z_a,
+        ),
+        Column::new(col::THETA, "rad", "hull pitch, > 0 nose-up", |s| s.theta),
+        Column::new(
+            "q1",
+            "rad",
+            "deviation of link AB from its nominal angle to the hull",
+            |s| s.q[0],
+        ),
+        Column::new(
+            "q2",
+            "rad",
+            "deviation of link BC from its nominal angle to AB",
+            |s| s.q[1],
+        ),
+        Column::new(col::B_X, "m", "world x of the elbow B", |s| s.b[0]),
+        Column::new(col::B_Z, "m", "world z of the elbow B", |s| s.b[1]),
+        Column::new(col::C_X, "m", "world x of the gripper C", |s| s.c[0]),
+        Column::new(col::C_Z, "m", "world z of the gripper C", |s| s.c[1]),
+        Column::new(
+            "dB_x",
+            "m",
+            "deviation of B from its nominal place, along the hull",
+            |s| s.d_b[0],
+        ),
+        Column::new(
+            "dB_z",
+            "m",
+            "deviation of B from its nominal place, normal to the hull",
+            |s| s.d_b[1],
+        ),
+        Column::new(
+            "dC_x",
+            "m",
+            "deviation of C from its nominal place, along the hull",
+            |s| s.d_c[0],
+        ),
+        Column::new(
+            "dC_z",
+            "m",
+            "deviation of C from its nominal place, normal to the hull",
+            |s| s.d_c[1],
+        ),
+        Column::new(
+            "R1",
+            "N",
+            "force of damper 1, > 0 resisting extension",
+            |s| s.r[0],
+        ),
+        Column::new(
+            "R2",
+            "N",
+            "force of damper 2, > 0 resisting extension",
+            |s| s.r[1],
+        ),
+        Column::new(
+            "R1_axial",
+            "N",
+            "damper 1's force along its lever, R1 cos phi1",
+            |s| s.r_axial[0],
+        ),
+        Column::new(
+            "R1_normal",
+            "N",
+            "damper 1's force across its lever, R1 sin phi1",
+            |s| s.r_normal[0],
+        ),
+        Column::new(
+            "R2_axial",
+            "N",
+            "damper 2's force along its lever, R2 cos phi2",
+            |s| s.r_axial[1],
+        ),
+        Column::new(
+            "R2_normal",
+            "N",
+            "damper 2's force across its lever, R2 sin phi2",
+            |s| s.r_normal[1],
+        ),
+        Column::new(
+            "I1",
+            "A",
+            "effective coil current of damper 1 (after the field's lag)",
+            |s| s.i[0],
+        ),
+        Column::new(col::I2, "A", "effective coil current of damper 2", |s| {
+            s.i[1]
+        }),
+        Column::new(col::T1, "degC", "temperature of damper 1", |s| {
+            s.temperature[0]
+        }),
+        Column::new(col::T2, "degC", "temperature of damper 2", |s| {
+            s.temperature[1]
+        }),
+        Column::new(col::F_Z, "N", "total vertical track load", |s| s.f_z),
     ];
     c.extend((0..stations).map(Column::station));
     c.extend([
-        Column::new("E1", "J", |s| s.energy[0]),
-        Column::new("E2", "J", |s| s.energy[1]),
-        Column::new("z_hull", "m", |s| s.z_hull),
+        Column::new(
+            col::E1,
+            "J",
+            "energy absorbed by damper 1 since t = 0",
+            |s| s.energy[0],
+        ),
+        Column::new(
+            col::E2,
+            "J",
+            "energy absorbed by damper 2 since t = 0",
+            |s| s.energy[1],
+        ),
+        Column::new(
+            "z_hull",
+            "m",
+            "hull heave at its centre of gravity (0 with prescribed motion)",
+            |s| s.z_hull,
+        ),
     ]);
     c
 }

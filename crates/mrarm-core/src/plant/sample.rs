@@ -1,6 +1,7 @@
 //! One output sample (docs/model.md §12) and the output columns that read it: what each plant
 //! produces, and what the CSV, the plots and the analyses read.
 
+use crate::column_names as col;
 use crate::plant::model::Model;
 use crate::plant::Probe;
 use crate::state::{State, MAX_STATES, MAX_WHEELS};
@@ -10,13 +11,15 @@ use crate::state::{State, MAX_STATES, MAX_WHEELS};
 pub struct Sample {
     /// Time [s].
     pub t: f64,
-    /// World x of hinge A [m].
+    /// World x of hinge A [m] (the two-mass oscillator: of its wheel).
     pub x_a: f64,
-    /// Displacement of A from its static height [m].
+    /// Displacement of A from its static height [m] (the two-mass oscillator: the road height
+    /// under its wheel).
     pub z_a: f64,
     /// Hull pitch [rad], > 0 nose-up.
     pub theta: f64,
-    /// Joint deviations `q1, q2` [rad].
+    /// The plant's two coordinates: the robot's joint deviations `q1, q2` [rad]; the two-mass
+    /// oscillator's sprung and unsprung displacements `z_s, z_u` from static equilibrium [m].
     pub q: [f64; 2],
     /// World position of B [m].
     pub b: [f64; 2],
@@ -50,7 +53,8 @@ pub struct Sample {
     pub damper_rate: [f64; 2],
     /// Hull pitch rate [rad/s].
     pub pitch_rate: f64,
-    /// Joint rates [rad/s].
+    /// Rates of `q`: the robot's joint rates [rad/s]; the two-mass oscillator's `z_s', z_u'`
+    /// [m/s].
     pub dq: [f64; 2],
     /// Acceleration of C in the hull frame (x along, z normal) [m/s^2].
     pub acc_c: [f64; 2],
@@ -69,6 +73,8 @@ pub struct Column {
     pub name: String,
     /// Unit (SI; temperatures in degC).
     pub unit: &'static str,
+    /// What it holds, for listings (`mrarm outputs`, docs/outputs.md) and tooltips.
+    pub meaning: &'static str,
     get: Get,
 }
 
@@ -80,10 +86,16 @@ enum Get {
 
 impl Column {
     /// A column read from the sample by `get`.
-    pub fn new(name: &str, unit: &'static str, get: fn(&Sample) -> f64) -> Column {
+    pub fn new(
+        name: &str,
+        unit: &'static str,
+        meaning: &'static str,
+        get: fn(&Sample) -> f64,
+    ) -> Column {
         Column {
             name: name.to_string(),
             unit,
+            meaning,
             get: Get::Field(get),
         }
     }
@@ -91,10 +103,16 @@ impl Column {
     /// The contact load of station `i` (0-based), `F_z{i+1}` [N].
     pub fn station(i: usize) -> Column {
         Column {
-            name: format!("F_z{}", i + 1),
+            name: col::station(i),
             unit: "N",
+            meaning: "contact load of road-wheel station i, in the order of chassis.wheel_x",
             get: Get::Station(i),
         }
+    }
+
+    /// Simulated time, the first column of every plant.
+    pub fn time() -> Column {
+        Column::new(col::T, "s", "simulated time", |s| s.t)
     }
 
     /// The column's value in sample `s`.

@@ -34,7 +34,6 @@ use crate::damper::SLOT_ELASTIC;
 use crate::numerics::lanes::by_lanes;
 use crate::numerics::math::Libm;
 use crate::plant::model::Model;
-use crate::plant::Plant;
 use crate::plant::Probe;
 use crate::state::{MAX_STATES, MAX_WHEELS};
 
@@ -66,7 +65,7 @@ impl Limits {
     /// may not (see the module's text).
     pub fn of(model: &Model) -> Option<Limits> {
         let h = LONG_STEP_FACTOR * model.dt;
-        let plant = matches!(model.plant, Plant::Robot) && model.motion.is_none();
+        let plant = model.plant.simulates_chassis(model.motion.is_some());
         let outputs = model.output_period >= model.dt * (1.0 - 1e-9);
         let [Some(b1), Some(b2)] = [0, 1].map(|k| model.dampers[k].elastic_plastic()) else {
             return None;

@@ -10,8 +10,10 @@ pub mod exponential;
 pub mod integrator;
 pub mod long_step;
 pub mod metrics;
+pub mod output_docs;
 pub mod phi;
 pub mod step_limit;
+pub mod summary_metrics;
 pub mod validity;
 
 use crate::budget;

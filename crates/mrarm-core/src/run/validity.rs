@@ -54,7 +54,7 @@ pub fn validity(model: &Model) -> Validity {
             track.max_slope
         ));
     }
-    let simulated_chassis = model.motion.is_none() && model.plant.has_arm();
+    let simulated_chassis = model.plant.simulates_chassis(model.motion.is_some());
     if simulated_chassis && model.coupling == Coupling::OneWay {
         let share = model.chassis.arm_inertia_share();
         s.one_way_arm_inertia_share = Some(share);

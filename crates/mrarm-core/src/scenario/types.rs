@@ -18,9 +18,51 @@ pub enum ModelKind {
     QuarterCar,
 }
 
+/// What each model is made of, asked of the scenario before a model exists: the one place outside
+/// the plants (`crate::plant`) that names the variants (docs/contributing.md §11).
 impl ModelKind {
     /// Every variant, in the order the docs list them.
     pub const ALL: [ModelKind; 2] = [ModelKind::Robot, ModelKind::QuarterCar];
+
+    /// Whether the model has the two-link arm, and with it dampers 1 and 2 at A and B (the
+    /// `arm`, `damper1` and `damper2` tables).
+    pub fn has_arm(self) -> bool {
+        match self {
+            ModelKind::Robot => true,
+            ModelKind::QuarterCar => false,
+        }
+    }
+
+    /// Whether the model has the tracked chassis (the `chassis` table): its road wheels, its
+    /// speed and wheel radius, and the measured base motion that may replace it
+    /// (`chassis.motion`).
+    pub fn has_chassis(self) -> bool {
+        match self {
+            ModelKind::Robot => true,
+            ModelKind::QuarterCar => false,
+        }
+    }
+
+    /// Whether a run's summary reports the body's acceleration (`rms_body_acc`).
+    pub fn reports_body_acceleration(self) -> bool {
+        match self {
+            ModelKind::Robot => false,
+            ModelKind::QuarterCar => true,
+        }
+    }
+
+    /// Whether the keys of the scenario table `group` (a registry group: `arm`, `damper1`,
+    /// `quarter_car.damper`, ...) act on the model: the robot reads every table but the two-mass
+    /// oscillator's, the oscillator every table but the arm's, the chassis' and dampers 1 and 2.
+    pub fn reads_table(self, group: &str) -> bool {
+        let oscillator = group.starts_with("quarter_car");
+        match self {
+            ModelKind::Robot => !oscillator,
+            ModelKind::QuarterCar => {
+                oscillator || !(group == "arm" || group == "chassis" || group.starts_with("damper"))
+            }
+        }
+    }
 }
 
 impl SimConfig {

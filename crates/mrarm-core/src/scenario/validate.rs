@@ -88,7 +88,7 @@ fn run_length(s: &Scenario) -> SimResult<()> {
 fn step_below_wheel(s: &Scenario) -> SimResult<()> {
     let t = &s.terrain;
     let steps = matches!(t.profile, ProfileKind::Step | ProfileKind::Steps);
-    if steps && s.model == ModelKind::Robot && t.height >= 0.95 * s.chassis.wheel_radius {
+    if steps && s.model.has_chassis() && t.height >= 0.95 * s.chassis.wheel_radius {
         return Err(SimError::invalid(
             key::TERRAIN_HEIGHT,
             t.height,
@@ -205,7 +205,7 @@ fn prescribed_motion(s: &Scenario) -> SimResult<()> {
 /// The two-mass oscillator has its own speed and wheel radius; the chassis keys that used to
 /// set them are refused with a pointer to the new keys.
 fn oscillator_keys(s: &Scenario) -> SimResult<()> {
-    if s.model != ModelKind::QuarterCar {
+    if s.model.has_chassis() {
         return Ok(());
     }
     let d = Chassis::default();

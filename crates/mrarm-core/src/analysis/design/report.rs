@@ -170,261 +170,215 @@ pub fn table(ctx: &Context, d: &DamperConfig, c: &Candidate) -> String {
 
 /// Builds the design from the chosen candidate.
 pub fn build(ctx: &Context, c: Candidate) -> Design {
-    let inp = ctx.inputs;
     let cfg = config(ctx, &c);
     let damper = cfg.damper.clone();
-    let (v, t) = (inp.design_speed, inp.temperature);
-    let on = damper.steady_force(v, inp.i_max, t);
-    let v_off = inp.off_speed.unwrap_or(v);
-    let off = damper.steady_force(v_off, 0.0, t);
+    let fig = Figures::of(ctx, &c, &damper);
     let table = table(ctx, &cfg, &c);
-    let tau_y = ctx.fluid.yield_stress(c.field);
-    let share = c.circuit.mmf_steel / (c.circuit.mmf_steel + c.circuit.mmf_gap);
-    let f = inp.force_unit();
-    let valve = inp.mode == DesignMode::Valve;
-    let radius_name = if valve {
-        "piston radius r1"
+    let mut outputs = geometry_outputs(ctx, &c);
+    outputs.extend(coil_outputs(ctx, &c, &cfg));
+    outputs.extend(field_and_force_outputs(ctx, &c, &fig));
+    let regime = yang_regime(&damper, ctx.inputs.design_speed, fig.t, fig.tau_y);
+    outputs.extend(regime.iter().flat_map(Regime::outputs));
+    let checks = checks(ctx, &c, &fig, regime.as_ref());
+    let curves = curves(&damper, ctx.inputs.design_speed, fig.t, ctx.inputs.i_max);
+    Design {
+        candidate: c,
+        config: cfg,
+        table,
+        outputs,
+        checks,
+        curves,
+        on_force: fig.on,
+        off_force: fig.off,
+    }
+}
+
+/// The forces and fluid figures of a sized damper that its outputs and checks both read.
+struct Figures {
+    /// Design temperature [degC].
+    t: f64,
+    /// Force at the design speed and full current [N or N m].
+    on: f64,
+    /// Force at the off-state speed and 0 A [N or N m].
+    off: f64,
+    /// Force at full current over the force at 0 A, both at the design speed [-].
+    range: f64,
+    /// Yield stress at full current [Pa].
+    tau_y: f64,
+    /// The steel's share of the ampere-turns [-].
+    share: f64,
+}
+
+impl Figures {
+    /// The figures of candidate `c`, built as `damper`.
+    fn of(ctx: &Context, c: &Candidate, damper: &Damper) -> Figures {
+        let inp = ctx.inputs;
+        let (v, t) = (inp.design_speed, inp.temperature);
+        let on = damper.steady_force(v, inp.i_max, t);
+        let v_off = inp.off_speed.unwrap_or(v);
+        Figures {
+            t,
+            on,
+            off: damper.steady_force(v_off, 0.0, t),
+            range: on / damper.steady_force(v, 0.0, t),
+            tau_y: ctx.fluid.yield_stress(c.field),
+            share: c.circuit.mmf_steel / (c.circuit.mmf_steel + c.circuit.mmf_gap),
+        }
+    }
+}
+
+/// An output named `name`, of `value` in `unit`.
+fn output(name: &'static str, value: f64, unit: &'static str) -> Output {
+    Output { name, value, unit }
+}
+
+/// The body's dimensions [mm]: the piston (or drum), the gap, the poles, the rod of a valve,
+/// the core, the coil, the wall and the whole body.
+fn geometry_outputs(ctx: &Context, c: &Candidate) -> Vec<Output> {
+    let valve = ctx.inputs.mode == DesignMode::Valve;
+    let (radius_name, length_name) = if valve {
+        ("piston radius r1", "pole length Lg (both poles)")
     } else {
-        "drum radius R"
-    };
-    let length_name = if valve {
-        "pole length Lg (both poles)"
-    } else {
-        "active drum length (both poles)"
+        ("drum radius R", "active drum length (both poles)")
     };
     let mut outputs = vec![
-        Output {
-            name: radius_name,
-            value: c.radius * 1e3,
-            unit: "mm",
-        },
-        Output {
-            name: "gap h",
-            value: c.gap * 1e3,
-            unit: "mm",
-        },
-        Output {
-            name: length_name,
-            value: c.pole_length * 1e3,
-            unit: "mm",
-        },
+        output(radius_name, c.radius * 1e3, "mm"),
+        output("gap h", c.gap * 1e3, "mm"),
+        output(length_name, c.pole_length * 1e3, "mm"),
     ];
     if valve {
-        outputs.push(Output {
-            name: "rod radius",
-            value: c.rod_radius * 1e3,
-            unit: "mm",
-        });
+        outputs.push(output("rod radius", c.rod_radius * 1e3, "mm"));
     }
     outputs.extend([
-        Output {
-            name: "core radius",
-            value: c.core_radius * 1e3,
-            unit: "mm",
-        },
-        Output {
-            name: "coil width",
-            value: c.coil_width * 1e3,
-            unit: "mm",
-        },
-        Output {
-            name: "wall thickness",
-            value: c.wall * 1e3,
-            unit: "mm",
-        },
-        Output {
-            name: "outer diameter",
-            value: c.outer_diameter * 1e3,
-            unit: "mm",
-        },
-        Output {
-            name: "body length",
-            value: c.body_length * 1e3,
-            unit: "mm",
-        },
-        Output {
-            name: "coil turns",
-            value: c.coil_turns,
-            unit: "",
-        },
-        Output {
-            name: "effective turns (table)",
-            value: cfg_turns(&cfg),
-            unit: "",
-        },
-        Output {
-            name: "wire diameter (bare copper)",
-            value: c.wire_diameter * 1e3,
-            unit: "mm",
-        },
-        Output {
-            name: "coil resistance",
-            value: c.resistance,
-            unit: "ohm",
-        },
-        Output {
-            name: "coil inductance (N Phi / I)",
-            value: c.inductance * 1e3,
-            unit: "mH",
-        },
-        Output {
-            name: "coil time constant L/R",
-            value: c.time_constant() * 1e3,
-            unit: "ms",
-        },
-        Output {
-            name: "coil power at full current",
-            value: c.resistance * inp.i_max * inp.i_max,
-            unit: "W",
-        },
-        Output {
-            name: "current density",
-            value: c.current_density / 1e6,
-            unit: "A/mm^2",
-        },
-        Output {
-            name: "gap field at full current",
-            value: c.field / 1e3,
-            unit: "kA/m",
-        },
-        Output {
-            name: "yield stress at full current",
-            value: tau_y / 1e3,
-            unit: "kPa",
-        },
-        Output {
-            name: "gap flux density",
-            value: c.circuit.gap_flux_density,
-            unit: "T",
-        },
-        Output {
-            name: "steel flux density (highest)",
-            value: c.circuit.steel_max(),
-            unit: "T",
-        },
-        Output {
-            name: "force at full current",
-            value: on,
-            unit: f,
-        },
-        Output {
-            name: "force at 0 A (off-state speed)",
-            value: off,
-            unit: f,
-        },
-        Output {
-            name: "dynamic range (on / off at the design speed)",
-            value: on / damper.steady_force(v, 0.0, t),
-            unit: "",
-        },
+        output("core radius", c.core_radius * 1e3, "mm"),
+        output("coil width", c.coil_width * 1e3, "mm"),
+        output("wall thickness", c.wall * 1e3, "mm"),
+        output("outer diameter", c.outer_diameter * 1e3, "mm"),
+        output("body length", c.body_length * 1e3, "mm"),
     ]);
-    // regime of the Yang coefficient (eq. 18): the physical limits are c -> 3 when the viscous
-    // drop dominates and c -> 2 when the plastic drop dominates (Buckingham-Reiner slot flow)
-    let regime = match &damper.kind {
-        DamperKind::Bingham(b) => {
-            let eta = b.fluid.viscosity_40 * damper.thermal.viscosity_factor(t);
-            let q = b.area() * v;
-            let dp_eta = b.viscous_coefficient(eta) * v / b.area();
-            let c_coef = b.yang_coefficient(q, eta, tau_y);
-            let dp_tau = c_coef * tau_y * b.pole_length / b.gap;
-            outputs.push(Output {
-                name: "Yang coefficient c (eq. 18)",
-                value: c_coef,
-                unit: "",
-            });
-            outputs.push(Output {
-                name: "dP_tau / dP_eta",
-                value: dp_tau / dp_eta,
-                unit: "",
-            });
-            let ratio = dp_tau / dp_eta;
-            let word = if ratio >= 10.0 {
-                "plastic drop dominates, c near 2"
-            } else if ratio <= 0.1 {
-                "viscous drop dominates, c near 3"
-            } else {
-                "between the limits"
-            };
-            Some(format!(
-                "dP_tau / dP_eta = {ratio:.1}: {word} (c = {c_coef:.3})"
-            ))
-        }
-        _ => None,
+    outputs
+}
+
+/// The coil: its turns (wound and in the table), wire, resistance, inductance, time constant,
+/// power at full current and current density.
+fn coil_outputs(ctx: &Context, c: &Candidate, cfg: &DamperConfig) -> [Output; 8] {
+    let i_max = ctx.inputs.i_max;
+    [
+        output("coil turns", c.coil_turns, ""),
+        output("effective turns (table)", cfg_turns(cfg), ""),
+        output("wire diameter (bare copper)", c.wire_diameter * 1e3, "mm"),
+        output("coil resistance", c.resistance, "ohm"),
+        output("coil inductance (N Phi / I)", c.inductance * 1e3, "mH"),
+        output("coil time constant L/R", c.time_constant() * 1e3, "ms"),
+        output(
+            "coil power at full current",
+            c.resistance * i_max * i_max,
+            "W",
+        ),
+        output("current density", c.current_density / 1e6, "A/mm^2"),
+    ]
+}
+
+/// The gap's field, the fluid's yield stress and the flux densities at full current, and the
+/// forces on and off with their ratio.
+fn field_and_force_outputs(ctx: &Context, c: &Candidate, fig: &Figures) -> [Output; 7] {
+    let f = ctx.inputs.force_unit();
+    [
+        output("gap field at full current", c.field / 1e3, "kA/m"),
+        output("yield stress at full current", fig.tau_y / 1e3, "kPa"),
+        output("gap flux density", c.circuit.gap_flux_density, "T"),
+        output("steel flux density (highest)", c.circuit.steel_max(), "T"),
+        output("force at full current", fig.on, f),
+        output("force at 0 A (off-state speed)", fig.off, f),
+        output(
+            "dynamic range (on / off at the design speed)",
+            fig.range,
+            "",
+        ),
+    ]
+}
+
+/// The regime of the Yang coefficient (eq. 18) of a valve at its design speed and temperature.
+struct Regime {
+    /// The Yang coefficient c [-].
+    c_coef: f64,
+    /// The plastic pressure drop over the viscous one [-].
+    ratio: f64,
+}
+
+/// The regime of the Yang coefficient (eq. 18) of a valve `damper` at the design speed `v`
+/// [m/s] and temperature `t` [degC], with the yield stress `tau_y` [Pa] at full current (none
+/// for a rotary damper): the physical limits are c -> 3 when the viscous drop dominates and
+/// c -> 2 when the plastic drop dominates (Buckingham-Reiner slot flow).
+fn yang_regime(damper: &Damper, v: f64, t: f64, tau_y: f64) -> Option<Regime> {
+    let DamperKind::Bingham(b) = &damper.kind else {
+        return None;
     };
-    let mut checks = vec![];
-    let mut check = |name: &'static str, warn: bool, detail: String| {
-        checks.push(Check {
-            name,
-            status: if warn { Status::Warn } else { Status::Pass },
-            detail,
-        })
-    };
-    check(
-        "force at full current >= target",
-        false,
-        format!("{on:.2} {f} >= {} {f}", inp.on_force),
-    );
-    check(
-        "force at 0 A <= target",
-        false,
-        format!("{off:.2} {f} <= {} {f}", inp.off_force),
-    );
-    check(
-        "gap field against the fluid's saturation",
-        tau_y > 0.95 * ctx.fluid.tau_saturation(),
-        format!(
-            "{:.0} kA/m <= {:.0} kA/m; tau_y {:.1} kPa = {:.0} % of saturation",
-            c.field / 1e3,
-            inp.field_limit / 1e3,
-            tau_y / 1e3,
-            100.0 * tau_y / ctx.fluid.tau_saturation()
+    let eta = b.fluid.viscosity_40 * damper.thermal.viscosity_factor(t);
+    let q = b.area() * v;
+    let dp_eta = b.viscous_coefficient(eta) * v / b.area();
+    let c_coef = b.yang_coefficient(q, eta, tau_y);
+    let dp_tau = c_coef * tau_y * b.pole_length / b.gap;
+    Some(Regime {
+        c_coef,
+        ratio: dp_tau / dp_eta,
+    })
+}
+
+impl Regime {
+    /// The coefficient and the ratio of the pressure drops, as outputs.
+    fn outputs(&self) -> [Output; 2] {
+        [
+            output("Yang coefficient c (eq. 18)", self.c_coef, ""),
+            output("dP_tau / dP_eta", self.ratio, ""),
+        ]
+    }
+
+    /// What the check says: the ratio of the drops, which limit it is near, and c.
+    fn detail(&self) -> String {
+        let (ratio, c_coef) = (self.ratio, self.c_coef);
+        let word = if ratio >= 10.0 {
+            "plastic drop dominates, c near 2"
+        } else if ratio <= 0.1 {
+            "viscous drop dominates, c near 3"
+        } else {
+            "between the limits"
+        };
+        format!("dP_tau / dP_eta = {ratio:.1}: {word} (c = {c_coef:.3})")
+    }
+}
+
+/// A check named `name` that passes, or warns where `warn`, with the numbers in `detail`.
+fn check(name: &'static str, warn: bool, detail: String) -> Check {
+    Check {
+        name,
+        status: if warn { Status::Warn } else { Status::Pass },
+        detail,
+    }
+}
+
+/// The checks of candidate `c` against the targets and limits, in the order the designer
+/// prints them: the forces, the magnetic circuit, the coil, the space, the dynamic range and,
+/// for a valve, the `regime` of the Yang coefficient.
+fn checks(ctx: &Context, c: &Candidate, fig: &Figures, regime: Option<&Regime>) -> Vec<Check> {
+    let inp = ctx.inputs;
+    let f = inp.force_unit();
+    let (on, off, range) = (fig.on, fig.off, fig.range);
+    let mut checks = vec![
+        check(
+            "force at full current >= target",
+            false,
+            format!("{on:.2} {f} >= {} {f}", inp.on_force),
         ),
-    );
-    let steel = c.circuit.steel_max();
-    check(
-        "steel flux density",
-        steel > 1.6,
-        format!(
-            "{steel:.2} T <= {} T (low-carbon steel saturates above about 1.6 T)",
-            inp.steel_flux_max
+        check(
+            "force at 0 A <= target",
+            false,
+            format!("{off:.2} {f} <= {} {f}", inp.off_force),
         ),
-    );
-    check(
-        "steel's share of the ampere-turns",
-        share > 0.3,
-        format!(
-            "{:.0} % (the model's field law H = N I / (2 h) uses the effective turns; above about 30 % the field at part current is less linear in I)",
-            100.0 * share
-        ),
-    );
-    check(
-        "coil time constant against the paper's 40 ms",
-        c.time_constant() > 0.8 * inp.response_max,
-        format!(
-            "{:.1} ms <= {:.1} ms",
-            c.time_constant() * 1e3,
-            inp.response_max * 1e3
-        ),
-    );
-    check(
-        "supply voltage drives full current",
-        false,
-        format!(
-            "{:.2} V <= {} V",
-            c.resistance * inp.i_max,
-            inp.supply_voltage
-        ),
-    );
-    check(
-        "current density",
-        c.current_density > 6.001e6,
-        format!(
-            "{:.1} A/mm^2 <= {:.1} A/mm^2 (continuous duty above about 6 A/mm^2 heats the coil)",
-            c.current_density / 1e6,
-            inp.current_density_max / 1e6
-        ),
-    );
-    check(
+    ];
+    checks.extend(magnetic_checks(ctx, c, fig));
+    checks.extend(coil_checks(ctx, c));
+    checks.push(check(
         "fits the space",
         false,
         format!(
@@ -434,18 +388,95 @@ pub fn build(ctx: &Context, c: Candidate) -> Design {
             c.body_length * 1e3,
             inp.length * 1e3
         ),
-    );
-    let range = on / damper.steady_force(v, 0.0, t);
-    check(
+    ));
+    checks.push(check(
         "dynamic range",
         range < 3.0,
         format!("{range:.1} (on / off at the design speed)"),
-    );
+    ));
     if let Some(r) = regime {
-        check("regime of c (eq. 18)", false, r);
+        checks.push(check("regime of c (eq. 18)", false, r.detail()));
     }
-    let currents = [0.0, 0.25, 0.5, 0.75, 1.0].map(|k| k * inp.i_max);
-    let curves = currents
+    checks
+}
+
+/// The magnetic circuit's checks: the gap's field against the fluid's saturation, the steel's
+/// flux density and the steel's share of the ampere-turns.
+fn magnetic_checks(ctx: &Context, c: &Candidate, fig: &Figures) -> [Check; 3] {
+    let inp = ctx.inputs;
+    let (tau_y, share) = (fig.tau_y, fig.share);
+    let steel = c.circuit.steel_max();
+    [
+        check(
+            "gap field against the fluid's saturation",
+            tau_y > 0.95 * ctx.fluid.tau_saturation(),
+            format!(
+                "{:.0} kA/m <= {:.0} kA/m; tau_y {:.1} kPa = {:.0} % of saturation",
+                c.field / 1e3,
+                inp.field_limit / 1e3,
+                tau_y / 1e3,
+                100.0 * tau_y / ctx.fluid.tau_saturation()
+            ),
+        ),
+        check(
+            "steel flux density",
+            steel > 1.6,
+            format!(
+                "{steel:.2} T <= {} T (low-carbon steel saturates above about 1.6 T)",
+                inp.steel_flux_max
+            ),
+        ),
+        check(
+            "steel's share of the ampere-turns",
+            share > 0.3,
+            format!(
+                "{:.0} % (the model's field law H = N I / (2 h) uses the effective turns; above about 30 % the field at part current is less linear in I)",
+                100.0 * share
+            ),
+        ),
+    ]
+}
+
+/// The coil's checks: its time constant against the paper's response time, the supply
+/// voltage against what full current needs, and the current density.
+fn coil_checks(ctx: &Context, c: &Candidate) -> [Check; 3] {
+    let inp = ctx.inputs;
+    [
+        check(
+            "coil time constant against the paper's 40 ms",
+            c.time_constant() > 0.8 * inp.response_max,
+            format!(
+                "{:.1} ms <= {:.1} ms",
+                c.time_constant() * 1e3,
+                inp.response_max * 1e3
+            ),
+        ),
+        check(
+            "supply voltage drives full current",
+            false,
+            format!(
+                "{:.2} V <= {} V",
+                c.resistance * inp.i_max,
+                inp.supply_voltage
+            ),
+        ),
+        check(
+            "current density",
+            c.current_density > 6.001e6,
+            format!(
+                "{:.1} A/mm^2 <= {:.1} A/mm^2 (continuous duty above about 6 A/mm^2 heats the coil)",
+                c.current_density / 1e6,
+                inp.current_density_max / 1e6
+            ),
+        ),
+    ]
+}
+
+/// Steady force (or torque) against speed, from 0 to twice the design speed `v` [m/s or
+/// rad/s] at the temperature `t` [degC], at 0, 25, 50, 75 and 100 % of `i_max` [A].
+fn curves(damper: &Damper, v: f64, t: f64, i_max: f64) -> Vec<Curve> {
+    let currents = [0.0, 0.25, 0.5, 0.75, 1.0].map(|k| k * i_max);
+    currents
         .iter()
         .map(|&i| Curve {
             current: i,
@@ -456,17 +487,7 @@ pub fn build(ctx: &Context, c: Candidate) -> Design {
                 })
                 .collect(),
         })
-        .collect();
-    Design {
-        candidate: c,
-        config: cfg,
-        table,
-        outputs,
-        checks,
-        curves,
-        on_force: on,
-        off_force: off,
-    }
+        .collect()
 }
 
 fn cfg_turns(d: &DamperConfig) -> f64 {

@@ -7,11 +7,12 @@
 //! no road keys of another profile, no arm or chassis keys for the two-mass oscillator and no
 //! two-mass oscillator keys for the robot.
 
-use super::{Axis, METRICS};
+use super::Axis;
 use crate::error::{SimError, SimResult};
+use crate::run::summary_metrics::METRICS;
 use crate::scenario::registry::key::*;
 use crate::scenario::registry::{self, Bound, Kind, Param};
-use crate::scenario::{ModelKind, ProfileKind, Scenario};
+use crate::scenario::{ProfileKind, Scenario};
 
 /// The most values along one axis of a sweep chosen in the app.
 pub const MAX_AXIS_POINTS: usize = 100;
@@ -63,13 +64,7 @@ fn acts_on(p: &Param, s: &Scenario) -> bool {
     if group == "terrain" {
         return road_keys(s.terrain.profile).contains(&p.key.as_str());
     }
-    let quarter = group.starts_with("quarter_car");
-    match s.model {
-        ModelKind::Robot => !quarter,
-        ModelKind::QuarterCar => {
-            quarter || !(group == "arm" || group == "chassis" || group.starts_with("damper"))
-        }
-    }
+    s.model.reads_table(group)
 }
 
 /// The keys a sweep of `s` offers, in the order of a scenario file.
@@ -123,13 +118,12 @@ fn inside(p: &Param, v: f64) -> f64 {
 /// The summary metrics a sweep of `s` offers (name, unit): those its runs define (the body
 /// acceleration is the two-mass oscillator's, `F_zef` needs a simulated chassis).
 pub fn sweep_metrics(s: &Scenario) -> Vec<(&'static str, &'static str)> {
-    let quarter = s.model == ModelKind::QuarterCar;
-    let measured = !quarter && s.chassis.motion.is_some();
+    let body = s.model.reports_body_acceleration();
+    let measured = s.model.has_chassis() && s.chassis.motion.is_some();
     METRICS
         .iter()
-        .copied()
-        .filter(|(n, _)| quarter || *n != "rms_body_acc")
-        .filter(|(n, _)| !measured || *n != "F_zef")
+        .filter(|m| m.defined_for(body, measured))
+        .map(|m| (m.name, m.unit))
         .collect()
 }
 
@@ -206,14 +200,15 @@ mod tests {
         let names =
             |s: &Scenario| -> Vec<&str> { sweep_metrics(s).into_iter().map(|m| m.0).collect() };
         let robot = names(&default());
-        assert!(robot.contains(&"rms_dC") && robot.contains(&"F_zef"));
-        assert!(!robot.contains(&"rms_body_acc"));
+        use crate::run::summary_metrics::{F_ZEF, RMS_BODY_ACC, RMS_D_C};
+        assert!(robot.contains(&RMS_D_C) && robot.contains(&F_ZEF));
+        assert!(!robot.contains(&RMS_BODY_ACC));
         let q = Scenario::from_toml_str(crate::presets::find("quarter-car").unwrap().text, "q")
             .unwrap();
-        assert!(names(&q).contains(&"rms_body_acc"));
+        assert!(names(&q).contains(&RMS_BODY_ACC));
         let m = Scenario::from_toml_str(crate::presets::find("measured-motion").unwrap().text, "m")
             .unwrap();
-        assert!(!names(&m).contains(&"F_zef"));
+        assert!(!names(&m).contains(&F_ZEF));
     }
 
     #[test]

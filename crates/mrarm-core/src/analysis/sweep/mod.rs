@@ -11,6 +11,7 @@ use crate::numerics::math::round_sig;
 use crate::plant::model::{Model, ReadFile};
 use crate::run::metrics::Summary;
 use crate::run::run;
+use crate::run::summary_metrics::{self, METRICS};
 use crate::scenario::Scenario;
 
 /// One swept key: `KEY=START:STOP:N`.
@@ -169,41 +170,21 @@ pub fn point_metrics(
     metrics.iter().map(|m| metric(&s, m)).collect()
 }
 
-/// The summary's metrics a sweep can report: JSON name and unit.
-pub const METRICS: &[(&str, &str)] = &[
-    ("rms_dB", "m"),
-    ("peak_dB", "m"),
-    ("rms_dC", "m"),
-    ("peak_dC", "m"),
-    ("rms_dC_z", "m"),
-    ("peak_dC_z", "m"),
-    ("residual_dC", "m"),
-    ("settling_time_C", "s"),
-    ("F_zef", "N"),
-    ("F_z_ref", "N"),
-    ("peak_R1", "N"),
-    ("peak_R2", "N"),
-    ("rms_R1", "N"),
-    ("rms_R2", "N"),
-    ("energy_1", "J"),
-    ("energy_2", "J"),
-    ("coil_power", "W"),
-    ("rms_body_acc", "m/s^2"),
-];
-
-/// A metric of a summary by its JSON name (`rms_dC`, `F_zef`, ...).
+/// The summary metric `name` of `summary` (NaN where the run does not define it); the error
+/// lists the metrics ([`crate::run::summary_metrics::METRICS`]).
 pub fn metric(summary: &Summary, name: &str) -> SimResult<f64> {
-    let v = serde_json::to_value(summary).map_err(|e| SimError::Physics {
-        message: e.to_string(),
-    })?;
-    match v.get(name) {
-        Some(x) => Ok(x.as_f64().unwrap_or(f64::NAN)),
+    match summary_metrics::find(name) {
+        Some(m) => Ok((m.get)(summary).unwrap_or(f64::NAN)),
         None => Err(SimError::invalid(
             "--metric",
             name,
             format!(
                 "a summary name: {}",
-                METRICS.iter().map(|m| m.0).collect::<Vec<_>>().join(", ")
+                METRICS
+                    .iter()
+                    .map(|m| m.name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ),
         )),
     }
@@ -220,8 +201,8 @@ mod tests {
             f_zef: Some(2.0),
             ..Default::default()
         };
-        for (name, _) in METRICS {
-            assert!(metric(&s, name).is_ok(), "{name}");
+        for m in METRICS {
+            assert!(metric(&s, m.name).is_ok(), "{}", m.name);
         }
         assert!(metric(&s, "rms_nothing").is_err());
     }

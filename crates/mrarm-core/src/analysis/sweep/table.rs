@@ -146,7 +146,7 @@ mod tests {
                 Axis::parse("terrain.height=0.02:0.04:2").unwrap(),
                 Axis::parse("control.current1=0:2:3").unwrap(),
             ],
-            vec!["rms_dC".into()],
+            vec![crate::run::summary_metrics::RMS_D_C.into()],
         )
     }
 
