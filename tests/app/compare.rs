@@ -171,7 +171,7 @@ fn the_running_setups_own_reference_draws_no_ghost_over_the_live_arm() {
         match (g, w) {
             (Prim::Segment { a, b, color, .. }, Prim::Segment { a: wa, b: wb, .. }) => {
                 assert!(a == wa && b == wb);
-                let c = mrarm_app::live::compare::COLOURS[0].to_array();
+                let c = mrarm_app::widgets::palette::REFERENCES[0].to_array();
                 for k in 0..3 {
                     assert!((color[k] - c[k] as f32 / 255.0).abs() < 1e-6, "{color:?}");
                 }

@@ -1,9 +1,11 @@
 //! Control laws (docs/model.md §7): each law alone, in closed loop, and passivity.
 
 use crate::support as common;
-use mrarm_core::parts::control::laws::{desired_force, is_dissipative, pulse, DamperView, Gains};
+use mrarm_control::laws::{
+    desired_force, is_dissipative, pulse, DamperView, Gains, Law, Switching,
+};
 use mrarm_core::run::run;
-use mrarm_core::scenario::{Law, Switching};
+
 use mrarm_core::Simulation;
 
 const G: Gains = Gains {
@@ -203,7 +205,7 @@ fn sensor_delay_shifts_the_command_by_whole_samples() {
 
 #[test]
 fn rates_of_rounding_size_are_rest() {
-    use mrarm_core::parts::control::laws::REST_RATE;
+    use mrarm_control::laws::REST_RATE;
     // a standing robot's joints move by about 1e-19 rad: no law asks for a force then
     let still = view(3e-19, -2e-18, 1e-18);
     for law in [Law::Skyhook, Law::Groundhook, Law::Hybrid] {

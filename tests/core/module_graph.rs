@@ -41,7 +41,8 @@ const CLI_LAYERS: &[(&str, &[&str])] = &[
 
 /// Each workspace crate and the workspace crates it may depend on.
 const CRATES: &[(&str, &[&str])] = &[
-    ("crates/mrarm-core", &[]),
+    ("crates/mrarm-control", &[]),
+    ("crates/mrarm-core", &["mrarm-control"]),
     ("crates/mrarm-cli", &["mrarm-core"]),
     ("crates/mrarm-app", &["mrarm-core"]),
     ("crates/mrarm-sweep-worker", &["mrarm-core"]),
@@ -287,6 +288,7 @@ fn dependencies(manifest: &Path) -> Vec<(String, bool)> {
 fn the_crates_depend_only_as_the_architecture_says() {
     let ours: BTreeSet<&str> = [
         "mrarm",
+        "mrarm-control",
         "mrarm-core",
         "mrarm-cli",
         "mrarm-app",

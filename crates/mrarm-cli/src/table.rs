@@ -11,19 +11,9 @@ pub fn format_table(title: &str, rows: &[(String, String, String)]) -> String {
     out
 }
 
-/// A number with a sensible number of significant digits.
-pub fn num(v: f64) -> String {
-    if v == 0.0 {
-        "0".into()
-    } else if v.abs() >= 1e5 || v.abs() < 1e-3 {
-        format!("{v:.4e}")
-    } else {
-        format!("{:.5}", v)
-            .trim_end_matches('0')
-            .trim_end_matches('.')
-            .to_string()
-    }
-}
+/// Significant digits of the numbers in the command's tables (written by the core's
+/// [`mrarm_core::numerics::format::significant`]).
+pub const DIGITS: usize = 6;
 
 /// Prints `rows` under `header` in columns as wide as their widest cell (the last column as it
 /// is).

@@ -6,6 +6,7 @@
 
 use crate::live::runner::{changed_keys, LiveSim};
 use crate::live::scene::{self, Prim};
+use crate::widgets::palette;
 use eframe::egui;
 use mrarm_core::plant::Sample;
 use mrarm_core::presets;
@@ -20,13 +21,8 @@ pub const MAX_REFERENCES: usize = 3;
 /// slider does not run it at every frame.
 const RECOMPUTE_AFTER: f64 = 0.3;
 
-/// The references' colours in the plots and the scene (sRGB): readable on the plots' light and
-/// dark backgrounds and on the scene's sky.
-pub const COLOURS: [egui::Color32; MAX_REFERENCES] = [
-    egui::Color32::from_rgb(20, 150, 170),
-    egui::Color32::from_rgb(200, 50, 200),
-    egui::Color32::from_rgb(120, 90, 20),
-];
+// each reference has its colour in the palette
+const _: () = assert!(palette::REFERENCES.len() == MAX_REFERENCES);
 
 /// One pinned run.
 #[derive(Clone)]
@@ -194,7 +190,7 @@ impl Compare {
             }
             if let Some(s) = r.at(t) {
                 // the scene's colours are given as they show on screen (see scene.rs)
-                let c = COLOURS[i].to_array().map(|x| x as f32 / 255.0);
+                let c = palette::REFERENCES[i].to_array().map(|x| x as f32 / 255.0);
                 out.extend(scene::reference_arm(
                     &r.model,
                     s,

@@ -2,8 +2,9 @@
 //! their colour, name, "back to it" and unpin, and the table of the current setup's complete run
 //! against each reference, with the difference in %.
 
-use crate::live::compare::{label, percent, Compare, COLOURS};
+use crate::live::compare::{label, percent, Compare};
 use crate::live::runner::LiveSim;
+use crate::widgets::palette::REFERENCES;
 use eframe::egui;
 use mrarm_core::run::metrics::Summary;
 use mrarm_core::run::summary_metrics as metric_names;
@@ -125,7 +126,7 @@ pub fn ui(ui: &mut egui::Ui, compare: &mut Compare, live: &mut LiveSim, now: f64
     for (i, r) in compare.references.iter().enumerate() {
         ui.horizontal(|ui| {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 4.0), egui::Sense::hover());
-            ui.painter().rect_filled(rect, 0.0, COLOURS[i]);
+            ui.painter().rect_filled(rect, 0.0, REFERENCES[i]);
             ui.label(egui::RichText::new(label(i)).strong());
             ui.label(egui::RichText::new(&r.name).small())
                 .on_hover_text(format!("pinned setup: {}", r.name));
@@ -171,7 +172,7 @@ pub fn ui(ui: &mut egui::Ui, compare: &mut Compare, live: &mut LiveSim, now: f64
             ui.label(egui::RichText::new("now").strong())
                 .on_hover_text("The current setup's complete run (t = 0 to its duration)");
             for i in 0..compare.references.len() {
-                ui.label(egui::RichText::new(label(i)).strong().color(COLOURS[i]))
+                ui.label(egui::RichText::new(label(i)).strong().color(REFERENCES[i]))
                     .on_hover_text("The reference, and now against it in %");
             }
             ui.end_row();

@@ -132,7 +132,7 @@ impl MrArmApp {
                                     crate::views::modes::SHOWN_PERIOD
                                 ),
                                 egui::FontId::proportional(14.0),
-                                egui::Color32::BLACK,
+                                crate::widgets::palette::ON_SKY,
                             );
                         }
                     }

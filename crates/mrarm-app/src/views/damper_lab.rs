@@ -8,6 +8,7 @@
 //! the running setup or its own inputs change.
 
 use crate::live::runner::LiveSim;
+use crate::widgets::palette::{FIELD_MARK, FLUID_CURVE, LOOPS};
 use eframe::egui;
 use egui_plot::{Line, MarkerShape, Plot, PlotPoints, Points, VLine};
 use mrarm_core::analysis::stroke::{checked_stroke_test, StrokePoint, StrokeTest};
@@ -15,16 +16,6 @@ use mrarm_core::damper::fluid::Fluid;
 use mrarm_core::damper::fluid::CURVE_H_MAX;
 use mrarm_core::damper::{Damper, DamperKind};
 use mrarm_core::scenario::Scenario;
-
-/// Colours of the loops, one per current.
-pub const COLOURS: [egui::Color32; 6] = [
-    egui::Color32::from_rgb(90, 160, 255),
-    egui::Color32::from_rgb(250, 170, 60),
-    egui::Color32::from_rgb(230, 80, 80),
-    egui::Color32::from_rgb(120, 210, 120),
-    egui::Color32::from_rgb(200, 120, 230),
-    egui::Color32::from_rgb(230, 230, 110),
-];
 
 /// One loop: the rig's points at one current.
 #[derive(Clone, Debug)]
@@ -116,7 +107,7 @@ impl Default for DamperLab {
 }
 
 /// Parses a comma-separated list of currents [A] (each 0 to 100 A, as the command line's
-/// `--currents`); at most [`COLOURS`]`.len()` of them.
+/// `--currents`); at most [`LOOPS`]`.len()` of them.
 pub fn parse_currents(text: &str) -> Result<Vec<f64>, String> {
     let mut out = vec![];
     for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
@@ -130,10 +121,10 @@ pub fn parse_currents(text: &str) -> Result<Vec<f64>, String> {
         }
         out.push(i);
     }
-    if out.is_empty() || out.len() > COLOURS.len() {
+    if out.is_empty() || out.len() > LOOPS.len() {
         return Err(format!(
             "currents: give 1 to {} currents, comma-separated",
-            COLOURS.len()
+            LOOPS.len()
         ));
     }
     Ok(out)
@@ -275,7 +266,7 @@ impl DamperLab {
             for (k, l) in r.loops.iter().enumerate() {
                 crate::views::analysis::legend_item(
                     ui,
-                    COLOURS[k % COLOURS.len()],
+                    LOOPS[k % LOOPS.len()],
                     format!("{} A (peak {:.1} {})", l.current, l.peak(), force_unit(r)),
                     false,
                 );
@@ -363,9 +354,7 @@ fn loop_plot(ui: &mut egui::Ui, r: &LabResult, height: f32, velocity: bool) {
                     .iter()
                     .map(|p| [if velocity { p.v } else { p.x } * xs, p.f])
                     .collect();
-                plot.line(
-                    Line::new(format!("{} A", l.current), pts).color(COLOURS[k % COLOURS.len()]),
-                );
+                plot.line(Line::new(format!("{} A", l.current), pts).color(LOOPS[k % LOOPS.len()]));
             }
         });
 }
@@ -387,11 +376,11 @@ fn fluid_plot(ui: &mut egui::Ui, d: &Damper, fluid: Option<(Fluid, f64)>, runnin
         ui.label(
             egui::RichText::new(format!("{}: yield stress against field", fluid.name)).strong(),
         );
-        crate::views::analysis::legend_item(ui, COLOURS[0], "τ_y(H) (Carlson's fit)", false);
+        crate::views::analysis::legend_item(ui, FLUID_CURVE, "τ_y(H) (Carlson's fit)", false);
         match field {
             Some(h) => crate::views::analysis::legend_item(
                 ui,
-                COLOURS[2],
+                FIELD_MARK,
                 format!(
                     "damper {n} now: I = {running:.2} A, H = {:.1} kA/m, τ_y = {:.1} kPa",
                     h / 1e3,
@@ -416,15 +405,15 @@ fn fluid_plot(ui: &mut egui::Ui, d: &Damper, fluid: Option<(Fluid, f64)>, runnin
         .include_x(0.0)
         .allow_scroll(false)
         .show(ui, |plot| {
-            plot.line(Line::new("tau_y", curve).color(COLOURS[0]));
+            plot.line(Line::new("tau_y", curve).color(FLUID_CURVE));
             if let Some(h) = field {
-                plot.vline(VLine::new("field", h / 1e3).color(COLOURS[2]));
+                plot.vline(VLine::new("field", h / 1e3).color(FIELD_MARK));
                 plot.points(
                     Points::new("now", vec![[h / 1e3, fluid.yield_stress(h) / 1e3]])
                         .shape(MarkerShape::Circle)
                         .radius(5.0)
                         .filled(true)
-                        .color(COLOURS[2]),
+                        .color(FIELD_MARK),
                 );
             }
         });

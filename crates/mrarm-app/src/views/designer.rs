@@ -8,235 +8,21 @@
 
 use crate::live::runner::LiveSim;
 use eframe::egui;
+use mrarm_core::analysis::design::fields::{self, Group};
 use mrarm_core::analysis::design::report::short;
-use mrarm_core::analysis::design::{design, DesignInputs, DesignMode, DesignResult, Status};
+use mrarm_core::analysis::design::{
+    design, DesignInputs, DesignMode, DesignResult, Field, Status, FIELDS,
+};
 use mrarm_core::damper::fluid::Fluid;
 use mrarm_core::SimError;
 
-/// One numeric input of the designer, as the view shows it.
-pub struct Field {
-    /// The input's key, `design.KEY` as the core names it in its errors.
-    pub key: &'static str,
-    /// What the view calls it (without the unit).
-    pub label: &'static str,
-    /// The unit shown.
-    pub unit: fn(&DesignInputs) -> &'static str,
-    /// Shown value = SI value times this (1e3 for mm and ms, 1e-3 for kA/m).
-    pub scale: f64,
-    /// Read the SI value.
-    pub get: fn(&DesignInputs) -> f64,
-    /// Write the SI value.
-    pub set: fn(&mut DesignInputs, f64),
-    /// Only for the valve mode.
-    pub valve_only: bool,
-    /// Tooltip.
-    pub help: &'static str,
+/// The tooltip of a field: its meaning and the flag of `mrarm design` that sets it.
+pub fn help(f: &Field) -> String {
+    match f.flag {
+        Some(flag) => format!("{} (--{flag})", f.doc),
+        None => f.doc.to_string(),
+    }
 }
-
-fn force_unit(i: &DesignInputs) -> &'static str {
-    i.force_unit()
-}
-fn speed_unit(i: &DesignInputs) -> &'static str {
-    i.speed_unit()
-}
-
-macro_rules! field {
-    ($key:literal, $label:literal, $unit:expr, $scale:expr, $f:ident, $valve:expr, $help:literal) => {
-        Field {
-            key: $key,
-            label: $label,
-            unit: $unit,
-            scale: $scale,
-            get: |i| i.$f,
-            set: |i, v| i.$f = v,
-            valve_only: $valve,
-            help: $help,
-        }
-    };
-}
-
-/// The targets: what the damper must do (the command line's flags of the same names).
-pub const TARGETS: &[Field] = &[
-    field!(
-        "design.design_speed",
-        "design speed",
-        speed_unit,
-        1.0,
-        design_speed,
-        false,
-        "Rod speed (valve) or joint rate (rotary) at which the forces are given (--speed)"
-    ),
-    field!(
-        "design.on_force",
-        "force at full current, at least",
-        force_unit,
-        1.0,
-        on_force,
-        false,
-        "Smallest force (or torque) at the current limit and the design speed (--on-force)"
-    ),
-    field!(
-        "design.off_force",
-        "force at 0 A, at most",
-        force_unit,
-        1.0,
-        off_force,
-        false,
-        "Largest off-state force (or torque), seal friction included (--off-force)"
-    ),
-    field!(
-        "design.stroke",
-        "stroke",
-        |_| "mm",
-        1e3,
-        stroke,
-        true,
-        "Working stroke of the linear damper (--stroke)"
-    ),
-];
-
-/// The space and the electrical limits.
-pub const LIMITS: &[Field] = &[
-    field!(
-        "design.outer_diameter",
-        "outer diameter, at most",
-        |_| "mm",
-        1e3,
-        outer_diameter,
-        false,
-        "Largest outer diameter of the damper body (--outer-diameter)"
-    ),
-    field!(
-        "design.length",
-        "body length, at most",
-        |_| "mm",
-        1e3,
-        length,
-        false,
-        "Largest length of the body: poles, coil, stroke and end caps (--length)"
-    ),
-    field!(
-        "design.i_max",
-        "current limit",
-        |_| "A",
-        1.0,
-        i_max,
-        false,
-        "Largest coil current (--i-max)"
-    ),
-    field!(
-        "design.supply_voltage",
-        "supply voltage",
-        |_| "V",
-        1.0,
-        supply_voltage,
-        false,
-        "Supply voltage of the coil driver: it must drive the current limit (--supply-voltage)"
-    ),
-    field!(
-        "design.temperature",
-        "design temperature",
-        |_| "°C",
-        1.0,
-        temperature,
-        false,
-        "The fluid's viscosity and the copper's resistance are taken at it (--temperature)"
-    ),
-    field!(
-        "design.field_limit",
-        "gap field, at most",
-        |_| "kA/m",
-        1e-3,
-        field_limit,
-        false,
-        "Largest gap field at full current: the paper's set-point near the fluid's saturation (--field-limit)"
-    ),
-    field!(
-        "design.steel_flux_max",
-        "steel flux density, at most",
-        |_| "T",
-        1.0,
-        steel_flux_max,
-        false,
-        "Largest flux density in the steel of the magnetic circuit (--steel-flux-max)"
-    ),
-    field!(
-        "design.response_max",
-        "coil time constant, at most",
-        |_| "ms",
-        1e3,
-        response_max,
-        false,
-        "Largest L/R of the coil: the paper's response time is at most 40 ms (--response-max)"
-    ),
-    field!(
-        "design.seal_friction",
-        "seal friction",
-        force_unit,
-        1.0,
-        seal_friction,
-        false,
-        "Friction of the seals (or bearings), part of the off-state force (--seal-friction)"
-    ),
-];
-
-/// The rest of the core's inputs (no command-line flags; the defaults suit most designs).
-pub const MORE: &[Field] = &[
-    field!(
-        "design.gap_min",
-        "smallest gap",
-        |_| "mm",
-        1e3,
-        gap_min,
-        false,
-        "Smallest gap the designer may choose"
-    ),
-    field!(
-        "design.gap_max",
-        "largest gap",
-        |_| "mm",
-        1e3,
-        gap_max,
-        false,
-        "Largest gap the designer may choose"
-    ),
-    field!(
-        "design.rod_ratio",
-        "rod radius / piston radius",
-        |_| "",
-        1.0,
-        rod_ratio,
-        true,
-        "Rod radius as a share of the piston radius"
-    ),
-    field!(
-        "design.fill_factor",
-        "copper fill factor",
-        |_| "",
-        1.0,
-        fill_factor,
-        false,
-        "Copper share of the coil's winding window"
-    ),
-    field!(
-        "design.current_density_max",
-        "current density, at most",
-        |_| "A/mm²",
-        1e-6,
-        current_density_max,
-        false,
-        "Largest current density in the copper (continuous duty)"
-    ),
-    field!(
-        "design.end_length",
-        "end caps and seals",
-        |_| "mm",
-        1e3,
-        end_length,
-        false,
-        "Length taken by end caps, seals and bearings"
-    ),
-];
 
 /// The designer's state (not part of the scenario).
 #[derive(Clone, Debug, Default)]
@@ -345,16 +131,20 @@ impl Designer {
             }
         });
         let mode = self.inputs.mode;
-        let shown = |f: &&Field| !f.valve_only || mode == DesignMode::Valve;
+        // the off-state speed is optional: its own row, with a checkbox
+        let off_speed = fields::field("design.off_speed").expect("listed");
+        let shown = move |f: &&Field| {
+            (!f.valve_only || mode == DesignMode::Valve) && f.key != off_speed.key
+        };
         egui::Grid::new("design targets")
             .num_columns(3)
             .striped(true)
             .show(ui, |ui| {
                 section(ui, "targets");
-                for f in TARGETS.iter().filter(shown) {
+                for f in fields::group(Group::Target).filter(shown) {
                     self.field(ui, f);
                 }
-                self.off_speed(ui);
+                self.off_speed(ui, off_speed);
                 section(ui, "space, fluid and coil");
                 let fluid = ui.label("fluid");
                 egui::ComboBox::from_id_salt("design fluid")
@@ -369,7 +159,7 @@ impl Designer {
                     .on_hover_text("The MR fluid (--fluid)");
                 ui.label("");
                 ui.end_row();
-                for f in LIMITS.iter().filter(shown) {
+                for f in fields::group(Group::Limit).filter(shown) {
                     self.field(ui, f);
                 }
             });
@@ -380,7 +170,7 @@ impl Designer {
                     .num_columns(3)
                     .striped(true)
                     .show(ui, |ui| {
-                        for f in MORE.iter().filter(shown) {
+                        for f in fields::group(Group::Detail).filter(shown) {
                             self.field(ui, f);
                         }
                     });
@@ -400,8 +190,13 @@ impl Designer {
 
     /// One numeric input: label, value (typed values apply on Enter), unit.
     fn field(&mut self, ui: &mut egui::Ui, f: &Field) {
-        let label = ui.label(f.label).on_hover_text(f.help);
-        let mut v = (f.get)(&self.inputs) * f.scale;
+        // an optional field that is not given has no row here (the off-state speed has its own)
+        let Some(si) = (f.get)(&self.inputs) else {
+            return;
+        };
+        let help = help(f);
+        let label = ui.label(f.label).on_hover_text(&help);
+        let mut v = si * f.scale();
         let speed = (v.abs() * 0.005).max(1e-4);
         let r = ui
             .add(
@@ -411,26 +206,26 @@ impl Designer {
                     .update_while_editing(false),
             )
             .labelled_by(label.id)
-            .on_hover_text(f.help);
+            .on_hover_text(&help);
         if r.changed() {
-            (f.set)(&mut self.inputs, v / f.scale);
+            (f.set)(&mut self.inputs, v / f.scale());
         }
         self.rects.push((f.key.to_string(), r.rect));
-        ui.label((f.unit)(&self.inputs));
+        ui.label(f.shown_unit(self.inputs.mode));
         ui.end_row();
     }
 
-    /// The off-state force's own speed (default: the design speed).
-    fn off_speed(&mut self, ui: &mut egui::Ui) {
-        let mut own = self.inputs.off_speed.is_some();
-        let r = ui.checkbox(&mut own, "at its own speed").on_hover_text(
-            "Give the off-state force at another speed than the design speed (--off-speed)",
-        );
+    /// The off-state force's own speed (absent: the design speed), behind a checkbox.
+    fn off_speed(&mut self, ui: &mut egui::Ui, f: &Field) {
+        let mut own = (f.get)(&self.inputs).is_some();
+        let r = ui
+            .checkbox(&mut own, "at its own speed")
+            .on_hover_text(help(f));
         self.rects.push(("designer.off_speed".into(), r.rect));
-        if own != self.inputs.off_speed.is_some() {
+        if own != (f.get)(&self.inputs).is_some() {
             self.inputs.off_speed = own.then_some(self.inputs.design_speed);
         }
-        if let Some(mut v) = self.inputs.off_speed {
+        if let Some(mut v) = (f.get)(&self.inputs) {
             let speed = (v * 0.005).max(1e-4);
             let d = ui
                 .add(
@@ -441,10 +236,10 @@ impl Designer {
                 )
                 .labelled_by(r.id);
             if d.changed() {
-                self.inputs.off_speed = Some(v);
+                (f.set)(&mut self.inputs, v);
             }
-            self.rects.push(("design.off_speed".into(), d.rect));
-            ui.label(self.inputs.speed_unit());
+            self.rects.push((f.key.into(), d.rect));
+            ui.label(f.shown_unit(self.inputs.mode));
         } else {
             ui.label("");
             ui.label("");
@@ -683,30 +478,26 @@ fn section(ui: &mut egui::Ui, name: &str) {
 
 /// The core's complaint about an input, in the view's names and units.
 pub fn input_error(e: &SimError, inputs: &DesignInputs) -> String {
-    let name = |key: &str| {
-        TARGETS
-            .iter()
-            .chain(LIMITS)
-            .chain(MORE)
-            .find(|f| f.key == key)
-    };
     let mut s = match e {
         SimError::Invalid {
             key,
             value,
             allowed,
-        } => match name(key) {
+        } => match fields::field(key) {
             Some(f) => format!(
                 "{} = {} {} is not allowed: the core needs {allowed} (in SI units)",
                 f.label,
-                short((f.get)(inputs) * f.scale),
-                (f.unit)(inputs)
+                match (f.get)(inputs) {
+                    Some(v) => short(v * f.scale()),
+                    None => value.clone(),
+                },
+                f.shown_unit(inputs.mode)
             ),
             None => format!("{key} = {value} is not allowed: {allowed}"),
         },
         other => other.to_string(),
     };
-    for f in TARGETS.iter().chain(LIMITS).chain(MORE) {
+    for f in FIELDS {
         s = s.replace(f.key, f.label);
     }
     s.replace("design.", "")

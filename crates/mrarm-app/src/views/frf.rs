@@ -6,20 +6,13 @@
 //! the page keeps drawing while they run.
 
 use crate::live::runner::LiveSim;
+use crate::widgets::palette::{LINEAR, STEPPED};
 use eframe::egui;
 use egui_plot::{GridMark, Line, MarkerShape, Plot, PlotPoints, Points};
 use mrarm_core::analysis::frf::{linear_frf, log_frequencies, nonlinear_frf};
-use mrarm_core::analysis::frf::{outputs_for, FrfPoint, Input};
+use mrarm_core::analysis::frf::{outputs_for, transfer_unit, FrfOptions, FrfPoint, Input};
+use mrarm_core::column_names::DC_Z;
 use mrarm_core::scenario::Scenario;
-
-/// Rod-speed amplitude of the equivalent viscous dampers of the linear response [m/s]
-/// (`mrarm frf --velocity` default).
-pub const VELOCITY: f64 = 0.02;
-/// Excitation amplitude of the stepped sines [m, or rad for theta] (`--amplitude` default).
-pub const AMPLITUDE: f64 = 0.002;
-
-const LINEAR: egui::Color32 = egui::Color32::from_rgb(90, 160, 255);
-const STEPPED: egui::Color32 = egui::Color32::from_rgb(250, 130, 60);
 
 #[derive(Clone, Debug, PartialEq)]
 struct Inputs {
@@ -84,10 +77,10 @@ impl Default for FrfView {
     fn default() -> Self {
         FrfView {
             input: Input::ZA,
-            output: "dC_z".into(),
-            fmin: 0.5,
-            fmax: 30.0,
-            points: 60,
+            output: DC_Z.into(),
+            fmin: FrfOptions::default().fmin,
+            fmax: FrfOptions::default().fmax,
+            points: FrfOptions::default().points,
             stepped_points: 10,
             result: None,
             computed_for: None,
@@ -129,7 +122,7 @@ impl FrfView {
         }
         let outs = outputs_for(&live.scenario, self.input);
         if !outs.contains(&self.output.as_str()) {
-            self.output = outs.first().copied().unwrap_or("dC_z").to_string();
+            self.output = outs.first().copied().unwrap_or(DC_Z).to_string();
         }
         let inputs = self.inputs(&live.scenario);
         if self.computed_for.as_ref() != Some(&inputs) {
@@ -142,7 +135,7 @@ impl FrfView {
                             self.input,
                             &self.output,
                             &fs,
-                            VELOCITY,
+                            FrfOptions::default().velocity,
                             &read,
                         )
                     })
@@ -161,9 +154,14 @@ impl FrfView {
         if let Some(st) = self.stepped.as_mut().filter(|st| st.running()) {
             let f = st.fs[st.points.len()];
             let i = &st.for_inputs;
-            match nonlinear_frf(&i.scenario, i.input, &i.output, &[f], AMPLITUDE, &|p| {
-                live.read_data(p)
-            }) {
+            match nonlinear_frf(
+                &i.scenario,
+                i.input,
+                &i.output,
+                &[f],
+                FrfOptions::default().amplitude,
+                &|p| live.read_data(p),
+            ) {
                 Ok(p) => st.points.extend(p),
                 Err(e) => st.error = Some(e.to_string()),
             }
@@ -201,9 +199,9 @@ impl FrfView {
             None => return,
         };
         let stepped: &[FrfPoint] = self.stepped.as_ref().map_or(&[], |s| &s.points);
-        let unit = response_unit(&self.output, self.input);
-        legend_row(ui, lin, stepped, unit);
-        bode_plots(ui, lin, stepped, unit);
+        let unit = transfer_unit(&self.output, self.input).unwrap_or_default();
+        legend_row(ui, lin, stepped, &unit);
+        bode_plots(ui, lin, stepped, &unit);
     }
 
     /// The excitation, the response and the frequencies of the linear response.
@@ -287,8 +285,9 @@ impl FrfView {
                 let b = ui.push_id("stepped run", |ui| ui.button("run stepped sines"));
                 let b = b.inner.on_hover_text(format!(
                     "Runs the full nonlinear model at each frequency: 20 periods (at least \
-                     3 s) to settle, 10 to measure, {AMPLITUDE} m (or rad) of excitation; \
-                     one frequency per frame"
+                     3 s) to settle, 10 to measure, {} m (or rad) of excitation; \
+                     one frequency per frame",
+                    FrfOptions::default().amplitude
                 ));
                 self.stepped_button = Some(b.rect);
                 if b.clicked() {
@@ -338,23 +337,14 @@ fn title_row(ui: &mut egui::Ui) {
     ui.horizontal_wrapped(|ui| {
         ui.heading("frequency response");
         ui.label(
-            egui::RichText::new(
-                "from the linearised model (dampers as equivalent viscous ones at 0.02 m/s), \
+            egui::RichText::new(format!(
+                "from the linearised model (dampers as equivalent viscous ones at {} m/s), \
                  or from stepped sines of the full model (as `mrarm frf [--nonlinear]`)",
-            )
+                FrfOptions::default().velocity
+            ))
             .small(),
         );
     });
-}
-
-/// The unit of the response `output` to `input`: rad or m over rad or m.
-fn response_unit(output: &str, input: Input) -> &'static str {
-    match (output, input) {
-        ("q1" | "q2" | "theta", Input::Theta) => "rad/rad",
-        ("q1" | "q2" | "theta", _) => "rad/m",
-        (_, Input::Theta) => "m/rad",
-        _ => "m/m",
-    }
 }
 
 /// The legend, outside the plots: the linear response, the stepped sines measured so far, and

@@ -6,9 +6,10 @@
 //! can be switched off. The y axis marks values at steps of 1, 2 or 5 times a power of ten, at
 //! least [`LABEL_SPACING`] points apart, so a plot of any height shows several tick values.
 
-use crate::live::compare::{Compare, COLOURS as REFERENCE_COLOURS};
+use crate::live::compare::Compare;
 use crate::live::runner::LiveSim;
 use crate::live::traces::trace;
+use crate::widgets::palette::{REFERENCES, TRACES};
 use eframe::egui;
 use egui_plot::{AxisHints, GridInput, GridMark, Line, Plot, PlotPoints};
 use std::cell::Cell;
@@ -20,18 +21,6 @@ type Series = usize;
 /// Least distance between two labelled y ticks [points] (egui_plot fades labels in from 20 to
 /// 30 points apart and hides closer ones).
 pub const LABEL_SPACING: f64 = 32.0;
-
-/// The colours of a plot's traces, in order.
-const COLOURS: [egui::Color32; 8] = [
-    egui::Color32::from_rgb(228, 87, 86),
-    egui::Color32::from_rgb(76, 145, 220),
-    egui::Color32::from_rgb(240, 175, 60),
-    egui::Color32::from_rgb(90, 185, 110),
-    egui::Color32::from_rgb(175, 120, 210),
-    egui::Color32::from_rgb(70, 190, 190),
-    egui::Color32::from_rgb(230, 130, 180),
-    egui::Color32::from_rgb(170, 170, 170),
-];
 
 /// The plots panel's state: the legend switch and the traces the user added.
 #[derive(Clone, Debug, PartialEq)]
@@ -191,7 +180,7 @@ fn overlay(plot: &mut egui_plot::PlotUi<'_>, compare: &Compare, range: (f64, f64
             plot.line(
                 // one legend entry per reference for both of its traces
                 Line::new(crate::live::compare::label(i), PlotPoints::from(pts))
-                    .color(REFERENCE_COLOURS[i])
+                    .color(REFERENCES[i])
                     .style(style),
             );
         }
@@ -374,7 +363,7 @@ impl Plots {
                         job.append(p.title, 0.0, egui::TextFormat::simple(font.clone(), strong));
                         if self.legend {
                             for (i, name) in names.iter().enumerate() {
-                                let colour = COLOURS[i % COLOURS.len()];
+                                let colour = TRACES[i % TRACES.len()];
                                 job.append(
                                     &format!("— {name}"),
                                     8.0,
@@ -387,7 +376,7 @@ impl Plots {
                                 job.append(
                                     &format!("- - {}", crate::live::compare::label(i)),
                                     8.0,
-                                    egui::TextFormat::simple(font.clone(), REFERENCE_COLOURS[i]),
+                                    egui::TextFormat::simple(font.clone(), REFERENCES[i]),
                                 );
                             }
                         }
@@ -423,7 +412,7 @@ impl Plots {
                             }
                             plot.line(
                                 Line::new(name.as_str(), PlotPoints::from(pts))
-                                    .color(COLOURS[i % COLOURS.len()]),
+                                    .color(TRACES[i % TRACES.len()]),
                             );
                         }
                         if p.title == DEVIATIONS {

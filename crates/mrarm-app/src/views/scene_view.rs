@@ -3,6 +3,7 @@
 //! the wgpu paint callback, the labels, the key and the optional debug overlay.
 
 use crate::live::scene::{self, ViewOptions};
+use crate::widgets::palette;
 use crate::{views::render, MrArmApp};
 use eframe::egui;
 use eframe::egui_wgpu;
@@ -169,7 +170,7 @@ impl MrArmApp {
                 egui::Align2::CENTER_CENTER,
                 "no wgpu renderer: scene unavailable",
                 egui::FontId::proportional(16.0),
-                egui::Color32::WHITE,
+                palette::SCENE_LABEL,
             );
         }
         let to_screen = |p: [f32; 2]| {
@@ -184,7 +185,7 @@ impl MrArmApp {
                 egui::Align2::LEFT_BOTTOM,
                 &l.text,
                 egui::FontId::proportional(14.0),
-                egui::Color32::WHITE,
+                palette::SCENE_LABEL,
             );
         }
         self.scene_layout = SceneLayout {
@@ -229,12 +230,12 @@ impl MrArmApp {
         };
         line(
             format!("t = {:6.2} s   x = {:5.2} m", sample.t, sample.x_a),
-            egui::Color32::BLACK,
+            palette::ON_SKY,
         );
         if (magnification - 1.0).abs() > 1e-9 {
             line(
                 format!("arm deflections magnified ×{magnification:.0}"),
-                egui::Color32::from_rgb(140, 20, 20),
+                palette::ON_SKY_WARNING,
             );
         }
         if self.live.pace.ratio() < crate::live::pace::KEEPING_UP {
@@ -243,18 +244,18 @@ impl MrArmApp {
                     "{:.2}× real time: cannot keep up",
                     self.live.pace.ratio() * self.live.speed
                 ),
-                egui::Color32::from_rgb(140, 20, 20),
+                palette::ON_SKY_WARNING,
             );
         }
         if self.view.debug {
             let (med, p95) = self.frame_times.median_p95();
             line(
                 format!("frame CPU {med:4.2} ms median, {p95:4.2} ms p95"),
-                egui::Color32::from_rgb(30, 30, 90),
+                palette::ON_SKY_INFO,
             );
             line(
                 format!("real-time factor {:.2}", self.realtime_factor),
-                egui::Color32::from_rgb(30, 30, 90),
+                palette::ON_SKY_INFO,
             );
         }
     }
@@ -271,7 +272,7 @@ fn key(painter: &egui::Painter, rect: egui::Rect, quarter: bool, scale: f64) {
     if rect.width() < w + 20.0 || rect.height() < h + 60.0 {
         return;
     }
-    painter.rect_filled(r, 4.0, egui::Color32::from_black_alpha(150));
+    painter.rect_filled(r, 4.0, palette::KEY_FILL);
     let font = egui::FontId::proportional(12.0);
     let mut y = r.top() + 4.0;
     if !quarter {
@@ -280,7 +281,7 @@ fn key(painter: &egui::Painter, rect: egui::Rect, quarter: bool, scale: f64) {
             egui::Align2::LEFT_TOP,
             "A shoulder · B elbow · C gripper",
             font.clone(),
-            egui::Color32::WHITE,
+            palette::KEY_TEXT,
         );
         y += 17.0;
     }
@@ -289,7 +290,7 @@ fn key(painter: &egui::Painter, rect: egui::Rect, quarter: bool, scale: f64) {
         egui::Align2::LEFT_TOP,
         "damper force |R|",
         font.clone(),
-        egui::Color32::WHITE,
+        palette::KEY_TEXT,
     );
     y += 16.0;
     let bar = egui::Rect::from_min_size(egui::pos2(r.left() + 6.0, y), egui::vec2(110.0, 10.0));
@@ -314,6 +315,6 @@ fn key(painter: &egui::Painter, rect: egui::Rect, quarter: bool, scale: f64) {
         egui::Align2::LEFT_CENTER,
         format!("0 … {scale:.0} N"),
         font,
-        egui::Color32::WHITE,
+        palette::KEY_TEXT,
     );
 }

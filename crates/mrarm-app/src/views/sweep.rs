@@ -19,6 +19,7 @@ use eframe::egui;
 use mrarm_core::analysis::sweep::keys::{axis, sweep_keys, sweep_metrics, MAX_AXIS_POINTS};
 use mrarm_core::analysis::sweep::table::SweepTable;
 use mrarm_core::analysis::sweep::Axis;
+use mrarm_core::numerics::format::significant;
 use mrarm_core::run::summary_metrics;
 use mrarm_core::scenario::registry;
 use mrarm_core::{Scenario, SimResult};
@@ -331,14 +332,14 @@ impl SweepView {
                         !busy,
                         egui::DragValue::new(&mut a.start)
                             .speed(0.0)
-                            .custom_formatter(|v, _| sweep_plot::num(v))
+                            .custom_formatter(|v, _| significant(v, sweep_plot::DIGITS))
                             .prefix("from "),
                     );
                     ui.add_enabled(
                         !busy,
                         egui::DragValue::new(&mut a.stop)
                             .speed(0.0)
-                            .custom_formatter(|v, _| sweep_plot::num(v))
+                            .custom_formatter(|v, _| significant(v, sweep_plot::DIGITS))
                             .prefix("to ")
                             .suffix(format!(" {unit}")),
                     );

@@ -2,9 +2,11 @@
 //! over two keys (drawn with egui's painter) with a colour scale and its legend. Hovering shows
 //! a point's keys and value; a click picks the point, which the view loads as the setup.
 
-use eframe::egui::{self, Color32, Pos2, Rect, Sense, Stroke, Vec2};
+use crate::widgets::palette::{heat, FAILED, HOVERED, NOT_RUN};
+use eframe::egui::{self, Pos2, Rect, Sense, Stroke, Vec2};
 use egui_plot::{Line, MarkerShape, Plot, PlotPoints, Points};
 use mrarm_core::analysis::sweep::table::SweepTable;
+use mrarm_core::numerics::format::significant;
 
 /// How the metric is shown: its name, unit on screen and the factor from SI.
 #[derive(Clone, Debug)]
@@ -28,56 +30,23 @@ pub struct Picked {
     pub cells: Option<Rect>,
 }
 
-/// Viridis, in five stops (perceptually even, readable by the colour-blind).
-const STOPS: [[f32; 3]; 5] = [
-    [68.0, 1.0, 84.0],
-    [59.0, 82.0, 139.0],
-    [33.0, 145.0, 140.0],
-    [94.0, 201.0, 98.0],
-    [253.0, 231.0, 37.0],
-];
-
-/// The colour of `t` in [0, 1] on the scale.
-pub fn colour(t: f64) -> Color32 {
-    let t = (t.clamp(0.0, 1.0) * (STOPS.len() - 1) as f64) as f32;
-    let i = (t.floor() as usize).min(STOPS.len() - 2);
-    let f = t - i as f32;
-    let c = |k: usize| (STOPS[i][k] * (1.0 - f) + STOPS[i + 1][k] * f).round() as u8;
-    Color32::from_rgb(c(0), c(1), c(2))
-}
-
-/// Colour of a point that has not run yet, and of one that failed.
-pub const NOT_RUN: Color32 = Color32::from_rgb(45, 45, 48);
-/// Colour of a failed point.
-pub const FAILED: Color32 = Color32::from_rgb(150, 40, 40);
-
-/// A number in four significant figures, without trailing noise.
-pub fn num(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
-    let mag = v.abs().log10().floor() as i32;
-    if !(-3..5).contains(&mag) {
-        return format!("{v:.3e}");
-    }
-    let decimals = (3 - mag).max(0) as usize;
-    let s = format!("{v:.decimals$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
-}
+/// Significant digits of the sweep's numbers: the keys' values, the metric, the axes' ticks.
+pub const DIGITS: usize = 4;
 
 /// The text for point `i`: its keys and its value (or its error).
 pub fn point_text(t: &SweepTable, i: usize, m: &MetricShown, units: &[&str]) -> String {
     let mut s: Vec<String> = t.points[i]
         .iter()
         .zip(units)
-        .map(|((k, v), u)| format!("{k} = {} {u}", num(*v)))
+        .map(|((k, v), u)| format!("{k} = {} {u}", significant(*v, DIGITS)))
         .collect();
     s.push(match (t.value(i, 0), t.error(i)) {
-        (Some(v), _) => format!("{} = {} {}", m.name, num(v * m.scale), m.unit),
+        (Some(v), _) => format!(
+            "{} = {} {}",
+            m.name,
+            significant(v * m.scale, DIGITS),
+            m.unit
+        ),
         (None, Some(e)) => format!("failed: {e}"),
         _ => "not run yet".into(),
     });
@@ -173,7 +142,7 @@ pub fn heatmap(ui: &mut egui::Ui, t: &SweepTable, m: &MetricShown, units: &[&str
         pen.painter.rect_stroke(
             grid.cell(a, b),
             0.0,
-            Stroke::new(2.0, Color32::WHITE),
+            Stroke::new(2.0, HOVERED),
             egui::StrokeKind::Inside,
         );
     }
@@ -199,7 +168,7 @@ struct Pen {
     /// The painter, clipped to the heatmap's rectangle.
     painter: egui::Painter,
     /// Colour of the text, the ticks and the colour bar's frame.
-    text: Color32,
+    text: egui::Color32,
     /// Font of the text.
     font: egui::FontId,
 }
@@ -281,7 +250,7 @@ fn paint_cells(pen: &Pen, grid: &Grid, t: &SweepTable, range: Option<(f64, f64)>
         for b in 0..grid.ny {
             let i = a * grid.ny + b;
             let c = match (t.value(i, 0), t.error(i)) {
-                (Some(v), _) => colour(frac(v)),
+                (Some(v), _) => heat(frac(v)),
                 (None, Some(_)) => FAILED,
                 _ => NOT_RUN,
             };
@@ -299,14 +268,22 @@ fn axis_ticks(pen: &Pen, grid: &Grid, t: &SweepTable) {
         let x = cells.min.x + (a as f32 + 0.5) * cw;
         pen.tick(Pos2::new(x, cells.max.y), Pos2::new(x, cells.max.y + 4.0));
         let at = Pos2::new(x, cells.max.y + 6.0);
-        pen.text(at, egui::Align2::CENTER_TOP, num(t.axes[0].values[a]));
+        pen.text(
+            at,
+            egui::Align2::CENTER_TOP,
+            significant(t.axes[0].values[a], DIGITS),
+        );
     }
     let ky = every(grid.ny, cells.height(), 18.0);
     for b in (0..grid.ny).step_by(ky) {
         let y = cells.max.y - (b as f32 + 0.5) * ch;
         pen.tick(Pos2::new(cells.min.x - 4.0, y), Pos2::new(cells.min.x, y));
         let at = Pos2::new(cells.min.x - 6.0, y);
-        pen.text(at, egui::Align2::RIGHT_CENTER, num(t.axes[1].values[b]));
+        pen.text(
+            at,
+            egui::Align2::RIGHT_CENTER,
+            significant(t.axes[1].values[b], DIGITS),
+        );
     }
 }
 
@@ -357,7 +334,7 @@ fn colour_scale(
             Pos2::new(bar.max.x, bar.max.y - f0 * bar.height() + 0.5),
         );
         pen.painter
-            .rect_filled(r, 0.0, colour((k as f64 + 0.5) / strips as f64));
+            .rect_filled(r, 0.0, heat((k as f64 + 0.5) / strips as f64));
     }
     let frame = Stroke::new(1.0, pen.text);
     pen.painter
@@ -377,7 +354,7 @@ fn colour_scale(
             pen.text(
                 at,
                 egui::Align2::LEFT_CENTER,
-                num((lo + f * (hi - lo)) * m.scale),
+                significant((lo + f * (hi - lo)) * m.scale, DIGITS),
             );
         }
     }
@@ -389,27 +366,5 @@ fn colour_scale(
         );
         let at = Pos2::new(bar.min.x + 14.0, bar.max.y + 13.0);
         pen.text(at, egui::Align2::LEFT_CENTER, "failed");
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_scale_runs_from_dark_violet_to_yellow() {
-        assert_eq!(colour(0.0), Color32::from_rgb(68, 1, 84));
-        assert_eq!(colour(1.0), Color32::from_rgb(253, 231, 37));
-        assert_eq!(colour(-1.0), colour(0.0));
-        let l = |c: Color32| c.r() as u32 + c.g() as u32 + c.b() as u32;
-        assert!((0..10).all(|k| l(colour(k as f64 / 10.0)) < l(colour((k + 1) as f64 / 10.0))));
-    }
-
-    #[test]
-    fn numbers_in_four_figures() {
-        assert_eq!(num(0.0125), "0.0125");
-        assert_eq!(num(12.345678), "12.35");
-        assert_eq!(num(2000.0), "2000");
-        assert_eq!(num(1.5e-6), "1.500e-6");
     }
 }

@@ -2,7 +2,7 @@
 //! URL keys, files that could not be used, and offers (a shorter recording: set the duration to
 //! its length?). Shown in a wrapped panel above the scene; each one can be dismissed.
 
-use crate::widgets::param_keys;
+use crate::widgets::{palette, param_keys};
 use eframe::egui;
 use mrarm_core::scenario::registry::key;
 use mrarm_core::{Scenario, SimError};
@@ -123,14 +123,8 @@ impl Messages {
         let mut accepted = None;
         for (i, m) in self.list.iter().enumerate() {
             let (fill, stroke) = match m.kind {
-                Kind::Error => (
-                    egui::Color32::from_rgb(70, 22, 22),
-                    egui::Color32::from_rgb(255, 140, 120),
-                ),
-                Kind::Note => (
-                    egui::Color32::from_rgb(25, 40, 65),
-                    egui::Color32::from_rgb(150, 190, 255),
-                ),
+                Kind::Error => (palette::ERROR_FILL, palette::ERROR_STROKE),
+                Kind::Note => (palette::NOTE_FILL, palette::NOTE_STROKE),
             };
             egui::Frame::new()
                 .fill(fill)

@@ -9,6 +9,7 @@
 //! refused with the registry's range in the message.
 
 use eframe::egui;
+use mrarm_core::numerics::format::significant;
 use mrarm_core::scenario::registry;
 use mrarm_core::scenario::validate::validate;
 use mrarm_core::{Scenario, SimError};
@@ -140,6 +141,10 @@ pub fn short_of(key: &str) -> String {
     }
 }
 
+/// Significant digits of a value written in an error: all of a typed value's, none of the
+/// rounding noise of the change of unit (0.3 mm, not 0.30000000000000004 mm).
+const DIGITS: usize = 9;
+
 /// A value as written in an error, in the control's unit.
 pub fn show_value(key: &str, value: &str) -> String {
     let unit = find(key)
@@ -147,15 +152,10 @@ pub fn show_value(key: &str, value: &str) -> String {
         .or_else(|| registry::find(key).map(|e| e.info.unit));
     let scale = find(key).map_or(1.0, |p| p.scale);
     match (unit, value.trim().parse::<f64>()) {
-        (Some(""), Ok(v)) => fmt(v * scale),
-        (Some(u), Ok(v)) => format!("{} {u}", fmt(v * scale)),
+        (Some(""), Ok(v)) => significant(v * scale, DIGITS),
+        (Some(u), Ok(v)) => format!("{} {u}", significant(v * scale, DIGITS)),
         _ => value.to_string(),
     }
-}
-
-fn fmt(v: f64) -> String {
-    let s = format!("{v:.6}");
-    s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 /// The number at `key` in `s` (through the registry), if there is one.

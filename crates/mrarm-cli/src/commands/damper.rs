@@ -2,11 +2,12 @@
 
 use crate::choice::ModelArg;
 use crate::files::{csv_text, load_scenario, write_file};
-use crate::table::{format_table, num};
+use crate::table::{format_table, DIGITS};
 use clap::Args;
 use mrarm_core::analysis::stroke::{checked_stroke_test, rig_current, StrokePoint, StrokeTest};
 use mrarm_core::damper::Damper;
 use mrarm_core::error::{SimError, SimResult};
+use mrarm_core::numerics::format::significant;
 use mrarm_core::scenario::validate::validate_damper;
 use mrarm_core::scenario::{DamperConfig, DamperModel};
 
@@ -91,7 +92,11 @@ pub fn run(a: &DamperArgs) -> SimResult<()> {
             let points = checked_stroke_test(&damper, &StrokeTest { current: i, ..test })?;
             table.extend(points.iter().map(|p| [i, p.t, p.x, p.v, p.f]));
             let fmax = points.iter().map(|p| p.f.abs()).fold(0.0, f64::max);
-            rows.push((format!("{i} A"), num(fmax), "N peak".to_string()));
+            rows.push((
+                format!("{i} A"),
+                significant(fmax, DIGITS),
+                "N peak".to_string(),
+            ));
         }
         return match &a.out {
             Some(path) => write_file(path, &csv_text(&["current", "t", "x", "v", "F"], table)),
@@ -134,21 +139,33 @@ fn loop_table(cfg: &DamperConfig, t: &StrokeTest, points: &[StrokePoint]) -> Str
     let model = mrarm_core::scenario::model_name(cfg.model());
     let rows = vec![
         ("model".to_string(), model, String::new()),
-        ("current".into(), num(t.current), "A".into()),
+        ("current".into(), significant(t.current, DIGITS), "A".into()),
         (
             "stroke".into(),
-            format!("{} at {}", num(t.amplitude), num(t.frequency)),
+            format!(
+                "{} at {}",
+                significant(t.amplitude, DIGITS),
+                significant(t.frequency, DIGITS)
+            ),
             "m at Hz".into(),
         ),
         (
             "force range".into(),
-            format!("{} .. {}", num(fmin), num(fmax)),
+            format!(
+                "{} .. {}",
+                significant(fmin, DIGITS),
+                significant(fmax, DIGITS)
+            ),
             "N (last cycle)".into(),
         ),
-        ("energy per cycle".into(), num(work), "J (absorbed)".into()),
+        (
+            "energy per cycle".into(),
+            significant(work, DIGITS),
+            "J (absorbed)".into(),
+        ),
         (
             "equivalent damping".into(),
-            num(c_eq),
+            significant(c_eq, DIGITS),
             "N s/m (same energy per cycle)".into(),
         ),
     ];

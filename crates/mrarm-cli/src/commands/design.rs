@@ -3,12 +3,15 @@
 use crate::files::write_file;
 use crate::table::format_table;
 use clap::Args;
+use mrarm_core::analysis::design::fields::{field, Field, Unit};
 use mrarm_core::analysis::design::report::short;
-use mrarm_core::analysis::design::{design, DesignInputs, DesignMode, Status};
+use mrarm_core::analysis::design::{design, DesignInputs, DesignMode, Status, FIELDS};
+use mrarm_core::damper::fluid::Fluid;
 use mrarm_core::error::{SimError, SimResult};
 use std::path::PathBuf;
 
-/// Arguments of `mrarm design`. Every target has a default sized for the default arm.
+/// Arguments of `mrarm design`. Every target has a default sized for the default arm
+/// ([`DesignInputs::for_mode`]); the numeric flags are those of the core's [`FIELDS`].
 #[derive(Args, Debug)]
 #[command(
     allow_negative_numbers = true,
@@ -26,57 +29,18 @@ use std::path::PathBuf;
                   mrarm design --mode rotary-shear --damper 2 --on-force 8 --json"
 )]
 pub struct DesignArgs {
-    /// "valve" (linear damper, default) or "rotary-shear" (drum on the joint).
-    #[arg(long, default_value = "valve")]
-    pub mode: String,
-    /// Which table to write: 1 ([damper1], joint A) or 2 ([damper2], joint B).
-    #[arg(long, default_value_t = 1)]
-    pub damper: u8,
-    /// Speed at which the forces are given [m/s; rad/s for rotary] (default 0.1 m/s, 0.4 rad/s).
-    #[arg(long)]
-    pub speed: Option<f64>,
-    /// Smallest force at full current at --speed [N; N m for rotary] (default 150 N, 8 N m).
-    #[arg(long)]
-    pub on_force: Option<f64>,
-    /// Largest force at 0 A [N; N m for rotary] (default 20 N, 1 N m), at --off-speed.
-    #[arg(long)]
-    pub off_force: Option<f64>,
-    /// Speed at which --off-force is given [m/s; rad/s for rotary] (default: --speed).
-    #[arg(long)]
-    pub off_speed: Option<f64>,
-    /// Working stroke [m] (valve; default 0.03).
-    #[arg(long)]
-    pub stroke: Option<f64>,
-    /// Largest outer diameter of the body [m] (default 0.04 valve, 0.12 rotary).
-    #[arg(long)]
-    pub outer_diameter: Option<f64>,
-    /// Largest body length [m] (default 0.2 valve, 0.08 rotary).
-    #[arg(long)]
-    pub length: Option<f64>,
-    /// MR fluid: MRF-132DG (default), MRF-122EG, MRF-140CG.
-    #[arg(long)]
+    /// The kind of damper to size (help: [`mode_help`]).
+    #[arg(long, help = mode_help())]
+    pub mode: Option<String>,
+    /// Which table to write (help: [`damper_help`]).
+    #[arg(long, help = damper_help())]
+    pub damper: Option<u8>,
+    /// The numeric inputs given, one flag per field of the core's [`FIELDS`] that has one.
+    #[command(flatten)]
+    pub values: FieldArgs,
+    /// MR fluid (help: [`fluid_help`]).
+    #[arg(long, help = fluid_help())]
     pub fluid: Option<String>,
-    /// Largest coil current [A] (default 2).
-    #[arg(long)]
-    pub i_max: Option<f64>,
-    /// Supply voltage of the coil driver [V] (default 12).
-    #[arg(long)]
-    pub supply_voltage: Option<f64>,
-    /// Design temperature [degC] (default 20).
-    #[arg(long)]
-    pub temperature: Option<f64>,
-    /// Largest gap field at full current [A/m] (default 200e3, the paper's set-point).
-    #[arg(long)]
-    pub field_limit: Option<f64>,
-    /// Largest flux density in the steel [T] (default 1.2).
-    #[arg(long)]
-    pub steel_flux_max: Option<f64>,
-    /// Largest coil time constant L/R [s] (default 0.040, the paper's response time).
-    #[arg(long)]
-    pub response_max: Option<f64>,
-    /// Seal friction [N; N m for rotary] (default 5 N, 0.1 N m).
-    #[arg(long)]
-    pub seal_friction: Option<f64>,
     /// Write the [damperN] table here (TOML; paste it into a scenario).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -85,43 +49,142 @@ pub struct DesignArgs {
     pub json: bool,
 }
 
+/// Help of `--mode`.
+fn mode_help() -> String {
+    format!(
+        "\"valve\" (linear damper) or \"rotary-shear\" (drum on the joint) [default: {}]",
+        DesignMode::default().name()
+    )
+}
+
+/// Help of `--damper`.
+fn damper_help() -> String {
+    format!(
+        "Which table to write: 1 ([damper1], joint A) or 2 ([damper2], joint B) [default: {}]",
+        DesignInputs::default().damper
+    )
+}
+
+/// Help of `--fluid`.
+fn fluid_help() -> String {
+    format!(
+        "MR fluid: {} [default: {}]",
+        Fluid::names().join(", "),
+        DesignInputs::default().fluid
+    )
+}
+
+/// The help of a field's flag: its meaning, unit and defaults, from the core's table and
+/// [`DesignInputs::for_mode`].
+fn field_help(f: &Field) -> String {
+    let (valve, rotary) = (DesignMode::Valve, DesignMode::RotaryShear);
+    let mut s = f.doc.to_string();
+    if f.valve_only {
+        s.push_str(" (valve only)");
+    }
+    let (uv, ur) = (f.unit.of(valve), f.unit.of(rotary));
+    match f.unit {
+        Unit::Fixed("") => {}
+        Unit::Fixed(u) => s.push_str(&format!(" [{u}]")),
+        Unit::Force | Unit::Speed => s.push_str(&format!(" [{uv}; {ur} for rotary]")),
+    }
+    let with_unit = |v: f64, u: &str| {
+        if u.is_empty() {
+            format!("{v}")
+        } else {
+            format!("{v} {u}")
+        }
+    };
+    let dv = (f.get)(&DesignInputs::for_mode(valve));
+    let dr = (f.get)(&DesignInputs::for_mode(rotary));
+    if let (Some(v), Some(r)) = (dv, dr) {
+        if v == r && uv == ur {
+            s.push_str(&format!(" [default: {}]", with_unit(v, uv)));
+        } else {
+            s.push_str(&format!(
+                " [default: {}; rotary {}]",
+                with_unit(v, uv),
+                with_unit(r, ur)
+            ));
+        }
+    }
+    s
+}
+
+/// The numeric inputs given on the command line: a `--FLAG VALUE` for every field of the core's
+/// [`FIELDS`] that has a flag.
+#[derive(Clone, Debug, Default)]
+pub struct FieldArgs {
+    /// The fields given and their values (SI), in the table's order.
+    pub given: Vec<(&'static Field, f64)>,
+}
+
+/// The fields that have a flag, with it.
+fn flagged() -> impl Iterator<Item = (&'static Field, &'static str)> {
+    FIELDS.iter().filter_map(|f| f.flag.map(|flag| (f, flag)))
+}
+
+impl clap::FromArgMatches for FieldArgs {
+    fn from_arg_matches(m: &clap::ArgMatches) -> Result<Self, clap::Error> {
+        let mut a = FieldArgs::default();
+        a.update_from_arg_matches(m)?;
+        Ok(a)
+    }
+
+    fn update_from_arg_matches(&mut self, m: &clap::ArgMatches) -> Result<(), clap::Error> {
+        for (f, flag) in flagged() {
+            if let Some(v) = m.get_one::<f64>(flag) {
+                self.given.retain(|(g, _)| g.key != f.key);
+                self.given.push((f, *v));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl clap::Args for FieldArgs {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        flagged().fold(cmd, |cmd, (f, flag)| {
+            cmd.arg(
+                clap::Arg::new(flag)
+                    .long(flag)
+                    .value_name("VALUE")
+                    .value_parser(clap::value_parser!(f64))
+                    .allow_negative_numbers(true)
+                    .help(field_help(f)),
+            )
+        })
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
 impl DesignArgs {
     /// The designer's inputs: the mode's defaults with the given flags.
     pub fn inputs(&self) -> SimResult<DesignInputs> {
-        let mode = match self.mode.as_str() {
-            "valve" => DesignMode::Valve,
-            "rotary-shear" | "rotary" => DesignMode::RotaryShear,
-            other => {
-                return Err(SimError::invalid(
-                    "--mode",
-                    format!("\"{other}\""),
-                    "\"valve\" or \"rotary-shear\"",
-                ))
-            }
+        let mode = match self.mode.as_deref() {
+            None => DesignMode::default(),
+            Some("rotary") => DesignMode::RotaryShear,
+            Some(name) => DesignMode::ALL
+                .into_iter()
+                .find(|m| m.name() == name)
+                .ok_or_else(|| {
+                    let names: Vec<String> = DesignMode::ALL
+                        .iter()
+                        .map(|m| format!("\"{}\"", m.name()))
+                        .collect();
+                    SimError::invalid("--mode", format!("\"{name}\""), names.join(" or "))
+                })?,
         };
         let mut d = DesignInputs::for_mode(mode);
-        d.damper = self.damper;
-        let set = |slot: &mut f64, v: Option<f64>| {
-            if let Some(v) = v {
-                *slot = v;
-            }
-        };
-        set(&mut d.design_speed, self.speed);
-        set(&mut d.on_force, self.on_force);
-        set(&mut d.off_force, self.off_force);
-        if self.off_speed.is_some() {
-            d.off_speed = self.off_speed;
+        if let Some(n) = self.damper {
+            d.damper = n;
         }
-        set(&mut d.stroke, self.stroke);
-        set(&mut d.outer_diameter, self.outer_diameter);
-        set(&mut d.length, self.length);
-        set(&mut d.i_max, self.i_max);
-        set(&mut d.supply_voltage, self.supply_voltage);
-        set(&mut d.temperature, self.temperature);
-        set(&mut d.field_limit, self.field_limit);
-        set(&mut d.steel_flux_max, self.steel_flux_max);
-        set(&mut d.response_max, self.response_max);
-        set(&mut d.seal_friction, self.seal_friction);
+        for (f, v) in &self.values.given {
+            (f.set)(&mut d, *v);
+        }
         if let Some(f) = &self.fluid {
             d.fluid = f.clone();
         }
@@ -137,15 +200,19 @@ fn as_flag(e: SimError) -> SimError {
             value,
             allowed,
         } if key.starts_with("design.") => {
-            let name = key.trim_start_matches("design.");
-            let flag = match name {
-                "design_speed" => "speed".to_string(),
-                other => other.replace('_', "-"),
+            let flag = match field(&key) {
+                Some(f) => f.flag.map(|flag| format!("--{flag}")),
+                // the inputs outside the table (damper, fluid) have flags of their names
+                None => Some(format!("--{}", key.trim_start_matches("design."))),
             };
+            let mut allowed = allowed;
+            for (f, flag) in flagged() {
+                allowed = allowed.replace(f.key, &format!("--{flag}"));
+            }
             SimError::Invalid {
-                key: format!("--{flag}"),
+                key: flag.unwrap_or(key),
                 value,
-                allowed: allowed.replace("design.", "--").replace('_', "-"),
+                allowed,
             }
         }
         other => other,

@@ -2,8 +2,9 @@
 
 use crate::choice::FluidArg;
 use crate::files::{csv_text, write_file};
-use crate::table::{format_table, num};
+use crate::table::{format_table, DIGITS};
 use mrarm_core::damper::fluid::CURVE_H_MAX;
+use mrarm_core::numerics::format::significant;
 
 use clap::Args;
 use mrarm_core::error::{SimError, SimResult};
@@ -47,8 +48,8 @@ pub fn run(a: &FluidArgs) -> SimResult<()> {
                 .map(|k| {
                     let h = a.h_max * k as f64 / 6.0;
                     (
-                        format!("{} kA/m", num(h / 1e3)),
-                        num(f.yield_stress(h) / 1e3),
+                        format!("{} kA/m", significant(h / 1e3, DIGITS)),
+                        significant(f.yield_stress(h) / 1e3, DIGITS),
                         "kPa".to_string(),
                     )
                 })

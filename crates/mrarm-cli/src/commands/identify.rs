@@ -1,10 +1,11 @@
 //! `mrarm identify`: dominant frequency and damping ratio of a recorded oscillation.
 
 use crate::files::load_scenario;
-use crate::table::{format_table, num};
+use crate::table::{format_table, DIGITS};
 use clap::Args;
 use mrarm_core::analysis::identify::{identify, joint_a_equivalent, JointEquivalent};
 use mrarm_core::error::{SimError, SimResult};
+use mrarm_core::numerics::format::significant;
 use mrarm_core::numerics::table_csv::parse_numeric_csv;
 
 /// Arguments of `mrarm identify`.
@@ -68,56 +69,68 @@ pub fn run(a: &IdentifyArgs) -> SimResult<()> {
     let mut rows = vec![
         (
             "zeta, least-squares fit".to_string(),
-            format!("{} +- {}", num(id.zeta), num(id.zeta_sd)),
+            format!(
+                "{} +- {}",
+                significant(id.zeta, DIGITS),
+                significant(id.zeta_sd, DIGITS)
+            ),
             "one damped mode + offset (Levenberg-Marquardt), 1 sd".to_string(),
         ),
         (
             "damped frequency, fit".into(),
-            format!("{} +- {}", num(id.frequency_hz), num(id.frequency_sd_hz)),
+            format!(
+                "{} +- {}",
+                significant(id.frequency_hz, DIGITS),
+                significant(id.frequency_sd_hz, DIGITS)
+            ),
             "Hz".into(),
         ),
         (
             "natural frequency, fit".into(),
             format!(
                 "{} +- {}",
-                num(id.natural_frequency_hz),
-                num(id.natural_frequency_sd_hz)
+                significant(id.natural_frequency_hz, DIGITS),
+                significant(id.natural_frequency_sd_hz, DIGITS)
             ),
             "Hz".into(),
         ),
         (
             "residual rms".into(),
-            num(id.residual_rms),
+            significant(id.residual_rms, DIGITS),
             format!(
                 "{}; lag-1 correlation {}, {} % of the variance explained, fit from t = {} s",
                 a.column,
-                num(id.residual_correlation),
-                num(100.0 * id.explained_variance),
-                num(id.fit_from)
+                significant(id.residual_correlation, DIGITS),
+                significant(100.0 * id.explained_variance, DIGITS),
+                significant(id.fit_from, DIGITS)
             ),
         ),
         (
             "FFT peak".to_string(),
-            num(id.fft_frequency_hz),
+            significant(id.fft_frequency_hz, DIGITS),
             "Hz (secondary)".to_string(),
         ),
         (
             "damped frequency, peaks".into(),
             format!(
                 "{} +- {}",
-                num(id.damped_frequency_hz),
-                num(id.damped_frequency_sd_hz)
+                significant(id.damped_frequency_hz, DIGITS),
+                significant(id.damped_frequency_sd_hz, DIGITS)
             ),
             "Hz (mean peak period, secondary)".into(),
         ),
         (
             "zeta, log decrement".into(),
-            num(id.zeta_log_decrement),
+            significant(id.zeta_log_decrement, DIGITS),
             format!("over {} peaks (secondary)", id.peaks),
         ),
         (
             "zeta, envelope fit".into(),
-            format!("{} +- {}", num(id.zeta_envelope), num(id.zeta_envelope_sd)),
+            format!(
+                "{} +- {}",
+                significant(id.zeta_envelope, DIGITS),
+                significant(id.zeta_envelope_sd, DIGITS)
+            ),
             "peaks only (secondary)".into(),
         ),
     ];
@@ -129,10 +142,17 @@ pub fn run(a: &IdentifyArgs) -> SimResult<()> {
     {
         rows.push((
             "equivalent c1".into(),
-            num(c),
-            format!("N m/rad (elbow locked, M11 = {} kg m^2)", num(m)),
+            significant(c, DIGITS),
+            format!(
+                "N m/rad (elbow locked, M11 = {} kg m^2)",
+                significant(m, DIGITS)
+            ),
         ));
-        rows.push(("equivalent b1".into(), num(b), "N m s/rad".into()));
+        rows.push((
+            "equivalent b1".into(),
+            significant(b, DIGITS),
+            "N m s/rad".into(),
+        ));
     }
     print!(
         "{}",

@@ -1,9 +1,10 @@
 //! `mrarm simulate`.
 
 use crate::files::{load_model, write_file, CsvFile};
-use crate::table::{format_table, num};
+use crate::table::{format_table, DIGITS};
 use clap::Args;
 use mrarm_core::error::SimResult;
+use mrarm_core::numerics::format::significant;
 use mrarm_core::plant::Sample;
 use mrarm_core::run as sim_run;
 use mrarm_core::run::metrics::Summary;
@@ -85,35 +86,47 @@ pub fn summary_table(s: &Summary) -> String {
         let rows = vec![
             (
                 "rms body acceleration".to_string(),
-                num(a),
+                significant(a, DIGITS),
                 "m/s^2  (sprung mass)".to_string(),
             ),
             (
                 metric_names::F_ZEF.into(),
-                num(s.f_zef.unwrap_or(0.0)),
+                significant(s.f_zef.unwrap_or(0.0), DIGITS),
                 "N  (tyre load fluctuation, eq. 1)".into(),
             ),
             (
                 "F_z,ref".into(),
-                num(s.f_z_ref),
+                significant(s.f_z_ref, DIGITS),
                 "N  (static tyre load)".into(),
             ),
             (
                 "peak R".into(),
-                num(s.peak_r1),
+                significant(s.peak_r1, DIGITS),
                 "N  (suspension damper)".into(),
             ),
-            ("energy".into(), num(s.energy_1), "J  (absorbed)".into()),
-            ("coil power".into(), num(s.coil_power), "W  (mean)".into()),
+            (
+                "energy".into(),
+                significant(s.energy_1, DIGITS),
+                "J  (absorbed)".into(),
+            ),
+            (
+                "coil power".into(),
+                significant(s.coil_power, DIGITS),
+                "W  (mean)".into(),
+            ),
             (
                 "samples".into(),
                 s.samples.to_string(),
-                format!("over {} s, dt = {} s", num(s.duration), num(s.dt)),
+                format!(
+                    "over {} s, dt = {} s",
+                    significant(s.duration, DIGITS),
+                    significant(s.dt, DIGITS)
+                ),
             ),
         ];
         return format_table(&s.name, &rows);
     }
-    let mm = |v: f64| num(v * 1000.0);
+    let mm = |v: f64| significant(v * 1000.0, DIGITS);
     let mut rows = vec![
         (
             "rms |dC|".to_string(),
@@ -132,14 +145,14 @@ pub fn summary_table(s: &Summary) -> String {
         ),
         (
             "settling time C".into(),
-            num(s.settling_time_c),
+            significant(s.settling_time_c, DIGITS),
             "s  (last exit from the band)".into(),
         ),
     ];
     match s.f_zef {
         Some(f) => rows.push((
             metric_names::F_ZEF.into(),
-            num(f),
+            significant(f, DIGITS),
             "N  (track load fluctuation, eq. 1)".into(),
         )),
         None => rows.push((
@@ -151,37 +164,49 @@ pub fn summary_table(s: &Summary) -> String {
     rows.extend([
         (
             "F_z,ref".to_string(),
-            num(s.f_z_ref),
+            significant(s.f_z_ref, DIGITS),
             "N  (static track load)".to_string(),
         ),
         (
             "peak R1 / R2".into(),
-            format!("{} / {}", num(s.peak_r1), num(s.peak_r2)),
+            format!(
+                "{} / {}",
+                significant(s.peak_r1, DIGITS),
+                significant(s.peak_r2, DIGITS)
+            ),
             "N".into(),
         ),
         (
             "energy 1 / 2".into(),
-            format!("{} / {}", num(s.energy_1), num(s.energy_2)),
+            format!(
+                "{} / {}",
+                significant(s.energy_1, DIGITS),
+                significant(s.energy_2, DIGITS)
+            ),
             "J  (absorbed)".into(),
         ),
         (
             "coil power".into(),
-            num(s.coil_power),
+            significant(s.coil_power, DIGITS),
             "W  (mean, both coils)".into(),
         ),
         (
             "T1 / T2 at end".into(),
             format!(
                 "{} / {}",
-                num(s.temperature_end[0]),
-                num(s.temperature_end[1])
+                significant(s.temperature_end[0], DIGITS),
+                significant(s.temperature_end[1], DIGITS)
             ),
             "degC".into(),
         ),
         (
             "samples".into(),
             s.samples.to_string(),
-            format!("over {} s, dt = {} s", num(s.duration), num(s.dt)),
+            format!(
+                "over {} s, dt = {} s",
+                significant(s.duration, DIGITS),
+                significant(s.dt, DIGITS)
+            ),
         ),
     ]);
     format_table(&s.name, &rows)

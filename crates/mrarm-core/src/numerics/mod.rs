@@ -1,7 +1,8 @@
 //! Numerics that every layer shares: elementary functions with the same bits on every target,
-//! four-lane arithmetic, cubic splines, seeded random numbers, CSV tables of numbers and the
-//! ISO 8608 road spectra.
+//! four-lane arithmetic, cubic splines, seeded random numbers, CSV tables of numbers, the
+//! ISO 8608 road spectra and numbers formatted for people.
 
+pub mod format;
 pub mod iso8608;
 pub mod lanes;
 pub mod math;

@@ -14,13 +14,13 @@ pub use probe::{Probe, RoadMemo};
 pub use sample::{Column, Sample};
 
 use crate::damper::{Damper, DamperModel};
-use crate::parts::control::laws::DamperView;
 use crate::parts::control::Sensors;
 use crate::parts::oscillator::QuarterCarModel;
 use crate::plant::model::Model;
 use crate::scenario::registry::key;
 use crate::scenario::{ModelKind, Scenario};
 use crate::state::{Layout, State, MAX_STATES};
+use mrarm_control::laws::DamperView;
 use nalgebra::Complex;
 
 /// What is simulated.

@@ -5,12 +5,12 @@
 use super::Probe;
 use crate::column_names as col;
 use crate::damper::{DAMPER_SLOTS, SLOT_ENERGY, SLOT_TEMPERATURE};
-use crate::parts::control::laws::DamperView;
 use crate::parts::control::Sensors;
 use crate::parts::oscillator::QuarterCarModel;
 use crate::plant::model::Model;
 use crate::plant::{Column, Sample};
 use crate::state::{State, MAX_STATES};
+use mrarm_control::laws::DamperView;
 
 /// Right-hand side of the two-mass oscillator.
 pub fn rhs(

@@ -7,7 +7,6 @@ use crate::column_names as col;
 use crate::damper::{DAMPER_SLOTS, HOLD_MARGIN, SLOT_ENERGY, SLOT_TEMPERATURE};
 use crate::numerics::lanes::by_lanes;
 use crate::numerics::math::{at_least, Libm};
-use crate::parts::control::laws::DamperView;
 use crate::parts::control::Sensors;
 use crate::parts::motion::BaseMotion;
 use crate::plant::coupled::{coupled_accelerations, Angles};
@@ -15,6 +14,7 @@ use crate::plant::model::Model;
 use crate::plant::{Column, Sample};
 use crate::scenario::Coupling;
 use crate::state::{Layout, State, MAX_STATES, MAX_WHEELS};
+use mrarm_control::laws::DamperView;
 use nalgebra::Complex;
 
 /// Right-hand side of the robot. With `OUTPUTS` false (RK4's later stages) the probe gets only

@@ -105,7 +105,7 @@ pub fn exponential_finish(
 /// W, ...] at which a state counts as at rest. A robot standing at its static equilibrium
 /// changes at about 1e-14, rounding noise; the smallest motion the outputs resolve has rates near
 /// 1e-7. The control laws read joint rates below the same figure as rest
-/// ([`crate::parts::control::laws::REST_RATE`]).
+/// ([`mrarm_control::laws::REST_RATE`]).
 ///
 /// A state at rest whose plant's input is level over the next step holds through it
 /// ([`crate::run::Simulation::advance`]): RK4 would only carry the noise into motions of

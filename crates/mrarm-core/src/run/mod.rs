@@ -75,6 +75,46 @@ pub const LONGEST_WAIT: f64 = 8.0 * RELINEARISE_AFTER;
 /// is taken: a slider that has just stopped slipping often slips again within a few steps.
 pub const SETTLED_STEPS: u64 = 5;
 
+/// The kinds of step [`Simulation::advance`] takes, chosen afresh for each step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum StepKind {
+    /// The state holds at rest on level road ([`crate::run::integrator::REST_LEVEL`]): only its
+    /// time moves, and the last evaluation stands but for where it is.
+    Rest,
+    /// The exponential step of the plant's linearisation ([`crate::run::exponential`]); where
+    /// a slider would leave its hold through it, a long step or RK4 is taken instead.
+    Exponential,
+    /// One RK4 step to `end` [s] across two full steps where both dampers' sliders slip
+    /// ([`crate::run::long_step`]), sampling the output instant `inside` [s] on the way; where a
+    /// slider would stop slipping, a plain RK4 step is taken instead.
+    Long {
+        /// The long step's end [s].
+        end: f64,
+        /// The output instant inside it [s], if one falls there.
+        inside: Option<f64>,
+    },
+    /// A plain RK4 step.
+    Rk4,
+}
+
+/// The instants the next step of [`Simulation::advance`] is chosen by.
+#[derive(Clone, Copy, Debug)]
+struct Step {
+    /// The step's start [s].
+    t: f64,
+    /// Its end [s]: the next event (an output or controller sample, the end of the call), or a
+    /// full step.
+    target: f64,
+    /// The full step [s] ([`crate::run::step_limit::step_limit`]).
+    dt: f64,
+    /// The next controller sample [s] (infinite for a law whose samples change nothing).
+    next_ctrl: f64,
+    /// Where this call of [`Simulation::advance`] ends [s].
+    t_end: f64,
+    /// The tolerance [s] within which two instants are the same.
+    eps: f64,
+}
+
 /// A model, its state and the driver's bookkeeping.
 #[derive(Clone, Debug)]
 pub struct Simulation {
@@ -315,107 +355,192 @@ impl Simulation {
         let t_ctrl = self.model.controller.period;
         let eps = 1e-9 * t_out.min(t_ctrl).min(self.model.dt);
         // the state may have been set by hand since the last call: the first step evaluates it
-        let mut held = false;
-        // whether a long step has evaluated the state's first stage already
-        let mut fresh = false;
+        let mut last = StepKind::Rk4;
         loop {
-            let model = &self.model;
             let t = self.state.t;
-            if held {
-                // held at rest on level road: the last evaluation stands, but for where it is
-                model
-                    .plant
-                    .probe_moved_to(model, t, &mut self.scratch.probe);
-            } else if !fresh {
-                // one evaluation at the step's start serves the outputs, the sensors and RK4's
-                // first stage
-                first_stage(model, &self.state, &mut self.scratch);
-            }
-            fresh = false;
-            let mut next_out = self.outputs_done as f64 * t_out;
-            while next_out <= t + eps {
-                on_sample(&Sample::from_probe(model, &self.state, &self.scratch.probe));
-                self.outputs_done += 1;
-                next_out = self.outputs_done as f64 * t_out;
-            }
+            self.evaluate_start(last);
+            let next_out = self.emit_outputs(t, eps, on_sample);
             if t >= t_end - eps {
                 return Ok(());
             }
-            let mut next_ctrl = self.state.samples as f64 * t_ctrl;
-            if model.controller.holds(self.state.command) {
-                // its samples change nothing: they cut no steps, and the count moves on with t
-                // (t >= 0: the conversion's truncation is the floor, without a call for it)
-                self.state.samples = self.state.samples.max(((t + eps) / t_ctrl) as u64 + 1);
-                next_ctrl = f64::INFINITY;
-            }
-            while next_ctrl <= t + eps {
-                let ctrl = &model.controller;
-                let measured = if ctrl.needs_sensors() {
-                    let truth =
-                        sensors_of(&Sample::from_probe(model, &self.state, &self.scratch.probe));
-                    ctrl.measure(&truth, &mut self.memory)
-                } else {
-                    Sensors {
-                        t,
-                        ..Sensors::default()
-                    }
-                };
-                let command = ctrl.command(&model.dampers, &measured, || {
-                    model.plant.damper_views(model, &measured)
-                });
-                if command != self.state.command {
-                    self.state.command = command;
-                    first_stage(model, &self.state, &mut self.scratch);
-                    held = false;
-                }
-                self.state.samples += 1;
-                next_ctrl = self.state.samples as f64 * t_ctrl;
-            }
+            let (next_ctrl, commanded) = self.sample_controller(t, eps);
             // the next event, or a full step; an event a hair beyond a full step is taken at once
             let event = next_out.min(next_ctrl).min(t_end);
-            let dt = crate::run::step_limit::step_limit(model, &self.scratch.probe);
+            let dt = crate::run::step_limit::step_limit(&self.model, &self.scratch.probe);
             let target = if event <= t + dt * (1.0 + 1e-6) {
                 event
             } else {
                 t + dt
             };
+            let step = Step {
+                t,
+                target,
+                dt,
+                next_ctrl,
+                t_end,
+                eps,
+            };
             // a state held through the last step has the rates it had then, unless a new command
             // changed them
-            held = model.hold_rest
-                && (held || self.scratch.at_rest(model.layout.len))
-                && self.input_level(t, target);
-            if held {
-                // at rest on level road the state holds (integrator::REST_LEVEL), checked already
-                self.rest_steps += 1;
-                self.state.t = target;
-                continue;
+            let held = last == StepKind::Rest && !commanded;
+            let kind = self.choose_step(held, &step);
+            last = self.take_step(kind, &step, on_sample)?;
+        }
+    }
+
+    /// Evaluates the state at the step's start, after a step of kind `last`: one evaluation
+    /// serves the outputs, the sensors and RK4's first stage.
+    #[inline]
+    fn evaluate_start(&mut self, last: StepKind) {
+        let model = &self.model;
+        match last {
+            // held at rest on level road: the last evaluation stands, but for where it is
+            StepKind::Rest => {
+                let t = self.state.t;
+                model
+                    .plant
+                    .probe_moved_to(model, t, &mut self.scratch.probe);
             }
-            let exponential = self.exponential_serves(target, dt)
-                && self.linear.as_ref().is_some_and(|lin| {
-                    exponential_finish(&self.model, &mut self.state, target - t, lin, &self.scratch)
-                });
-            // both sliders slipping through a full step and the one after: one step may take both
-            if !exponential
-                && self.long.is_some()
-                && t + eps >= self.long_after
-                && next_ctrl == f64::INFINITY
-                && target >= t + dt * (1.0 - 1e-6)
-            {
-                let span = long_step::span(t, dt, self.outputs_done, t_out, t_end);
-                if let Some((end, inside)) = span {
-                    if self.long_step(end, inside, on_sample)? {
-                        fresh = true;
+            // a long step has evaluated the state's first stage already
+            StepKind::Long { .. } => {}
+            StepKind::Exponential | StepKind::Rk4 => {
+                first_stage(model, &self.state, &mut self.scratch);
+            }
+        }
+    }
+
+    /// Hands `on_sample` the output samples due at the state's time `t` [s] (within `eps` [s]);
+    /// returns the instant of the next one [s].
+    #[inline]
+    fn emit_outputs(&mut self, t: f64, eps: f64, on_sample: &mut dyn FnMut(&Sample)) -> f64 {
+        let (model, t_out) = (&self.model, self.model.output_period);
+        let mut next_out = self.outputs_done as f64 * t_out;
+        while next_out <= t + eps {
+            on_sample(&Sample::from_probe(model, &self.state, &self.scratch.probe));
+            self.outputs_done += 1;
+            next_out = self.outputs_done as f64 * t_out;
+        }
+        next_out
+    }
+
+    /// Takes the controller samples due at the state's time `t` [s] (within `eps` [s]),
+    /// evaluating the state anew where a command changed; returns the instant of the next sample
+    /// [s] (infinite for a law whose samples change nothing) and whether a command changed.
+    #[inline]
+    fn sample_controller(&mut self, t: f64, eps: f64) -> (f64, bool) {
+        let (model, t_ctrl) = (&self.model, self.model.controller.period);
+        let mut commanded = false;
+        let mut next_ctrl = self.state.samples as f64 * t_ctrl;
+        if model.controller.holds(self.state.command) {
+            // its samples change nothing: they cut no steps, and the count moves on with t
+            // (t >= 0: the conversion's truncation is the floor, without a call for it)
+            self.state.samples = self.state.samples.max(((t + eps) / t_ctrl) as u64 + 1);
+            next_ctrl = f64::INFINITY;
+        }
+        while next_ctrl <= t + eps {
+            let ctrl = &model.controller;
+            let measured = if ctrl.needs_sensors() {
+                let truth =
+                    sensors_of(&Sample::from_probe(model, &self.state, &self.scratch.probe));
+                ctrl.measure(&truth, &mut self.memory)
+            } else {
+                Sensors {
+                    t,
+                    ..Sensors::default()
+                }
+            };
+            let command = ctrl.command(&model.dampers, &measured, || {
+                model.plant.damper_views(model, &measured)
+            });
+            if command != self.state.command {
+                self.state.command = command;
+                first_stage(model, &self.state, &mut self.scratch);
+                commanded = true;
+            }
+            self.state.samples += 1;
+            next_ctrl = self.state.samples as f64 * t_ctrl;
+        }
+        (next_ctrl, commanded)
+    }
+
+    /// The kind of the next step: a rest where the state is at rest (or `held` through the last
+    /// step with its rates standing) on level road, the exponential step where a linearisation
+    /// serves, else a long step or RK4 ([`Simulation::long_or_rk4`]).
+    #[inline]
+    fn choose_step(&mut self, held: bool, step: &Step) -> StepKind {
+        let model = &self.model;
+        if model.hold_rest
+            && (held || self.scratch.at_rest(model.layout.len))
+            && self.input_level(step.t, step.target)
+        {
+            StepKind::Rest
+        } else if self.exponential_serves(step.target, step.dt) {
+            StepKind::Exponential
+        } else {
+            self.long_or_rk4(step)
+        }
+    }
+
+    /// A long step where both sliders may slip through a full step and the one after (the model
+    /// takes long steps, none was undone in the span, the law's samples cut no step and the step
+    /// is a full one), else RK4.
+    #[inline]
+    fn long_or_rk4(&self, step: &Step) -> StepKind {
+        if self.long.is_some()
+            && step.t + step.eps >= self.long_after
+            && step.next_ctrl == f64::INFINITY
+            && step.target >= step.t + step.dt * (1.0 - 1e-6)
+        {
+            let (t_out, done) = (self.model.output_period, self.outputs_done);
+            if let Some((end, inside)) = long_step::span(step.t, step.dt, done, t_out, step.t_end) {
+                return StepKind::Long { end, inside };
+            }
+        }
+        StepKind::Rk4
+    }
+
+    /// Takes a step of `kind`, or of the kind it falls back to where it cannot (an exponential
+    /// step through which a slider would leave its hold, a long step through which a slider
+    /// would stop slipping), and checks the state it reaches; returns the kind taken.
+    #[inline]
+    fn take_step(
+        &mut self,
+        mut kind: StepKind,
+        step: &Step,
+        on_sample: &mut dyn FnMut(&Sample),
+    ) -> SimResult<StepKind> {
+        let h = step.target - step.t;
+        loop {
+            match kind {
+                StepKind::Rest => {
+                    // at rest on level road the state holds (integrator::REST_LEVEL), checked
+                    // already
+                    self.rest_steps += 1;
+                    self.state.t = step.target;
+                    return Ok(kind);
+                }
+                StepKind::Exponential => {
+                    let taken = self.linear.as_ref().is_some_and(|lin| {
+                        exponential_finish(&self.model, &mut self.state, h, lin, &self.scratch)
+                    });
+                    if !taken {
+                        kind = self.long_or_rk4(step);
                         continue;
                     }
+                    self.exponential_steps += 1;
                 }
+                StepKind::Long { end, inside } => {
+                    if self.long_step(end, inside, on_sample)? {
+                        return Ok(kind);
+                    }
+                    kind = StepKind::Rk4;
+                    continue;
+                }
+                StepKind::Rk4 => rk4_finish(&self.model, &mut self.state, h, &mut self.scratch),
             }
-            if exponential {
-                self.exponential_steps += 1;
-            } else {
-                rk4_finish(&self.model, &mut self.state, target - t, &mut self.scratch);
-            }
-            self.state.t = target;
+            self.state.t = step.target;
             check_state(&self.model, &self.state)?;
+            return Ok(kind);
         }
     }
 }

@@ -407,6 +407,19 @@ pub enum Law {
 }
 
 impl Law {
+    /// The controller crate's law (the scenario's `control.law` is its serialised form).
+    pub fn to_control(self) -> mrarm_control::laws::Law {
+        use mrarm_control::laws::Law as C;
+        match self {
+            Law::Constant => C::Constant,
+            Law::Skyhook => C::Skyhook,
+            Law::Groundhook => C::Groundhook,
+            Law::Hybrid => C::Hybrid,
+            Law::Feedback => C::Feedback,
+            Law::Pulse => C::Pulse,
+        }
+    }
+
     /// Every variant, in the order the docs list them.
     pub const ALL: [Law; 6] = [
         Law::Constant,
@@ -430,6 +443,15 @@ pub enum Switching {
 }
 
 impl Switching {
+    /// The controller crate's switching (the scenario's `control.switching` is its serialised
+    /// form).
+    pub fn to_control(self) -> mrarm_control::laws::Switching {
+        match self {
+            Switching::OnOff => mrarm_control::laws::Switching::OnOff,
+            Switching::Continuous => mrarm_control::laws::Switching::Continuous,
+        }
+    }
+
     /// Every variant, in the order the docs list them.
     pub const ALL: [Switching; 2] = [Switching::OnOff, Switching::Continuous];
 }

@@ -6,11 +6,13 @@
 //! [`DesignResult`] that holds either the [`Design`] (outputs, checks, force-velocity curves and
 //! the TOML table) or the [`Infeasible`] verdict naming the binding constraint and by how much.
 
+pub mod fields;
 pub mod inputs;
 pub mod magnetic;
 pub mod report;
 pub mod sizing;
 
+pub use fields::{Field, FIELDS};
 pub use inputs::{DesignInputs, DesignMode};
 pub use report::{Check, Curve, Output, Status};
 pub use sizing::{Candidate, Constraint};

@@ -8,6 +8,7 @@ use crate::damper::bingham::Bingham;
 use crate::damper::rotary_shear::{RotaryGeometry, RotaryShear};
 use crate::damper::thermal::Thermal;
 use crate::damper::{Damper, DamperKind};
+use crate::numerics::format::significant;
 use crate::numerics::math::round_sig;
 use crate::scenario::DamperConfig;
 use serde::Serialize;
@@ -54,28 +55,24 @@ pub struct Curve {
     pub points: Vec<[f64; 2]>,
 }
 
-/// A figure as the designer prints it: four significant digits, integers as integers.
+/// Significant digits of the designer's figures (its outputs and its messages).
+pub const DIGITS: usize = 4;
+
+/// A figure as the designer prints it: [`DIGITS`] significant digits ([`significant`]).
 pub fn short(v: f64) -> String {
-    if (v == v.round() && v.abs() < 1e6) || v.abs() >= 1000.0 {
-        format!("{v:.0}")
-    } else if v.abs() >= 100.0 {
-        format!("{v:.1}")
-    } else if v.abs() >= 10.0 {
-        format!("{v:.2}")
-    } else {
-        format!("{v:.3}")
-    }
+    significant(v, DIGITS)
 }
 
-/// A number with a unit, for messages.
+/// A number in the SI unit `unit`, for messages: lengths in mm, fields in kA/m, times in ms, the
+/// rest as given, in [`DIGITS`] significant digits.
 pub fn fmt_unit(v: f64, unit: &str) -> String {
-    match unit {
-        "m" => format!("{:.1} mm", v * 1e3),
-        "A/m" => format!("{:.0} kA/m", v / 1e3),
-        "s" => format!("{:.1} ms", v * 1e3),
-        "T" => format!("{v:.2} T"),
-        _ => format!("{v:.3} {unit}"),
-    }
+    let (v, unit) = match unit {
+        "m" => (v * 1e3, "mm"),
+        "A/m" => (v / 1e3, "kA/m"),
+        "s" => (v * 1e3, "ms"),
+        _ => (v, unit),
+    };
+    format!("{} {unit}", short(v))
 }
 
 /// The damper table of a candidate.

@@ -3,12 +3,10 @@
 //! current in `[0, i_max]`; the command is held between samples (zero-order hold) and reaches the
 //! fluid through the damper's field lag.
 
-pub mod laws;
-
 use crate::damper::Damper;
 use crate::numerics::random::{gaussian, seeded, Pcg64};
 use crate::scenario::{Control, Law, Switching};
-use laws::{desired_force, is_dissipative, DamperView, Gains};
+use mrarm_control::laws::{self, desired_force, is_dissipative, DamperView, Gains};
 use std::collections::VecDeque;
 
 /// What the feedback sensors read at a controller sample. For the quarter car `q` holds the
@@ -149,7 +147,7 @@ impl Controller {
             }
             law => {
                 let gains = Gains {
-                    switching: c.switching,
+                    switching: c.switching.to_control(),
                     skyhook: c.skyhook_gain,
                     groundhook: c.groundhook_gain,
                     alpha: c.hybrid_alpha,
@@ -158,12 +156,12 @@ impl Controller {
                 let mut out = [0.0; 2];
                 for k in 0..2 {
                     let v = &views[k];
-                    let force = desired_force(law, &gains, v);
+                    let force = desired_force(law.to_control(), &gains, v);
                     if !is_dissipative(force, v.rate) {
                         continue;
                     }
                     let damper = &dampers[k];
-                    out[k] = if gains.switching == Switching::OnOff && law != Law::Feedback {
+                    out[k] = if c.switching == Switching::OnOff && law != Law::Feedback {
                         if damper.is_controllable() {
                             c.i_max
                         } else {

@@ -2,6 +2,7 @@
 //! committed file differs.
 
 use super::{all, Bound, DefaultValue, Kind, Param, DAMPER_TABLES};
+use crate::numerics::format::exact;
 use std::fmt::Write;
 
 const INTRO: &str = "\
@@ -43,24 +44,16 @@ fn rules_of(group: &str) -> Vec<String> {
     }
 }
 
-fn fmt_num(v: f64) -> String {
-    if v != 0.0 && (v.abs() >= 1e5 || v.abs() < 1e-3) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
-
 fn default_text(p: &Param) -> String {
     match p.info.default {
-        DefaultValue::Num(v) => fmt_num(v),
+        DefaultValue::Num(v) => exact(v),
         DefaultValue::Int(v) => v.to_string(),
         DefaultValue::Text(t) if matches!(p.info.kind, Kind::Choice(_)) => format!("`\"{t}\"`"),
         DefaultValue::Text("") => "none".into(),
         DefaultValue::Text(t) => format!("\"{t}\""),
         DefaultValue::List(l) => format!(
             "[{}]",
-            l.iter().map(|v| fmt_num(*v)).collect::<Vec<_>>().join(", ")
+            l.iter().map(|v| exact(*v)).collect::<Vec<_>>().join(", ")
         ),
         DefaultValue::Absent => "none".into(),
     }
@@ -80,13 +73,13 @@ fn range_text(p: &Param) -> String {
     }
     let lo = match p.info.min {
         Bound::None => "(-".to_string(),
-        Bound::Open(v) => format!("({}", fmt_num(v)),
-        Bound::Closed(v) => format!("[{}", fmt_num(v)),
+        Bound::Open(v) => format!("({}", exact(v)),
+        Bound::Closed(v) => format!("[{}", exact(v)),
     };
     let hi = match p.info.max {
         Bound::None => "-)".to_string(),
-        Bound::Open(v) => format!("{})", fmt_num(v)),
-        Bound::Closed(v) => format!("{}]", fmt_num(v)),
+        Bound::Open(v) => format!("{})", exact(v)),
+        Bound::Closed(v) => format!("{}]", exact(v)),
     };
     format!("{lo}, {hi}")
 }

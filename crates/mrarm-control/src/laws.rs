@@ -2,7 +2,32 @@
 //! knows about each damper. A law only chooses a current: the damper's own model sets the sign
 //! of its force, which always opposes the damper's motion, so no law can make it do positive work.
 
-use crate::scenario::{Law, Switching};
+/// A semi-active control law (docs/model.md §7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Law {
+    /// Constant per-damper currents (also the passive off and on cases).
+    Constant,
+    /// Karnopp's skyhook: damp when the absolute rate of the body above the damper and the
+    /// damper's relative rate agree in sign.
+    Skyhook,
+    /// Groundhook: damp the body below the damper.
+    Groundhook,
+    /// Blend of skyhook and groundhook forces.
+    Hybrid,
+    /// Clipped feedback on the end-effector deviation `dC`.
+    Feedback,
+    /// Current pulses of a set width and period.
+    Pulse,
+}
+
+/// On-off or continuous semi-active laws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Switching {
+    /// Full current when the law asks for damping, none otherwise.
+    OnOff,
+    /// The current that brings the damper force closest to the law's force.
+    Continuous,
+}
 
 /// What the controller knows about one damper at a sample (from the measured sensors).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -40,6 +65,7 @@ pub struct Gains {
 pub const REST_RATE: f64 = 1e-12;
 
 /// The sign of a rate for the switching decisions: 0 at rest (below [`REST_RATE`]).
+#[inline]
 fn sign_beyond_rest(rate: f64) -> f64 {
     if rate.abs() <= REST_RATE {
         0.0
@@ -50,6 +76,7 @@ fn sign_beyond_rest(rate: f64) -> f64 {
 
 /// The damper force [N] (> 0 resisting extension) a law asks for; 0 where it asks for none, and
 /// wherever the damper or the body the law watches is at rest ([`REST_RATE`]).
+#[inline]
 pub fn desired_force(law: Law, g: &Gains, d: &DamperView) -> f64 {
     let rate = sign_beyond_rest(d.rate);
     let sky = if sign_beyond_rest(d.upper) * rate > 0.0 {
@@ -74,13 +101,18 @@ pub fn desired_force(law: Law, g: &Gains, d: &DamperView) -> f64 {
 
 /// Whether a force is one the damper can deliver: it must oppose the damper's motion, and a
 /// damper at rest ([`REST_RATE`]) is asked for none.
+#[inline]
 pub fn is_dissipative(force: f64, rate: f64) -> bool {
     force * sign_beyond_rest(rate) > 0.0
 }
 
 /// Current of the `pulse` law at time `t` [s].
+#[inline]
 pub fn pulse(t: f64, current: f64, period: f64, width: f64) -> f64 {
-    if t.rem_euclid(period) < width {
+    // `t.rem_euclid(period)` as the standard library defines it (which `no_std` lacks)
+    let r = t % period;
+    let phase = if r < 0.0 { r + period.abs() } else { r };
+    if phase < width {
         current
     } else {
         0.0
