@@ -44,7 +44,7 @@ pub enum Command {
     /// Compare every control law with passive-off and passive-on on three bumps (Markdown).
     Laws(commands::laws::LawsArgs),
     /// Print a result table that the README or docs quote (paper, coupling, stiffness, laws,
-    /// accuracy, step).
+    /// accuracy, step, design_inputs).
     Report(commands::report::ReportArgs),
 }
 

@@ -20,13 +20,14 @@ pub const TABLES: &[(&str, &str)] = &[
     ("laws", "docs/control.md"),
     ("accuracy", "docs/accuracy.md"),
     ("step", "docs/accuracy.md"),
+    ("design_inputs", "docs/design.md"),
 ];
 
 /// Arguments of `mrarm report`.
 #[derive(Args, Debug)]
 pub struct ReportArgs {
     /// Which table: paper (README), coupling and stiffness (docs/model.md), laws
-    /// (docs/control.md), accuracy and step (docs/accuracy.md).
+    /// (docs/control.md), accuracy and step (docs/accuracy.md), design_inputs (docs/design.md).
     pub table: String,
 }
 
@@ -45,12 +46,53 @@ pub fn table(name: &str) -> SimResult<String> {
         "laws" => laws_markdown("default"),
         "accuracy" => accuracy(),
         "step" => crate::commands::report_step::step_table(),
+        "design_inputs" => Ok(design_inputs()),
         _ => Err(SimError::invalid(
             "report",
             name,
             TABLES.iter().map(|t| t.0).collect::<Vec<_>>().join(", "),
         )),
     }
+}
+
+/// The designer's numeric inputs from their registry: flag, meaning, unit, range and the
+/// defaults of both modes (docs/design.md, "Inputs").
+fn design_inputs() -> String {
+    use mrarm_core::analysis::design::{DesignInputs, DesignMode, FIELDS};
+    use mrarm_core::numerics::format::significant;
+    let (valve, rotary) = (
+        DesignInputs::for_mode(DesignMode::Valve),
+        DesignInputs::for_mode(DesignMode::RotaryShear),
+    );
+    let value = |i: &DesignInputs, f: &mrarm_core::analysis::design::Field, mode| match (f.get)(i) {
+        Some(v) => format!("{} {}", significant(v, 4), f.unit.of(mode))
+            .trim_end()
+            .to_string(),
+        None => "the design speed".into(),
+    };
+    let mut s = String::from(
+        "| flag | meaning | range | default, valve | default, rotary shear |\n| --- | --- | --- | --- | --- |\n",
+    );
+    for f in FIELDS {
+        let flag = f.flag.map_or_else(
+            || format!("`{}` (no flag)", f.name()),
+            |x| format!("`--{x}`"),
+        );
+        let rotary_default = if f.valve_only {
+            "unused".to_string()
+        } else {
+            value(&rotary, f, DesignMode::RotaryShear)
+        };
+        let _ = writeln!(
+            s,
+            "| {flag} | {} | {} | {} | {} |",
+            f.doc,
+            f.range_text(DesignMode::Valve),
+            value(&valve, f, DesignMode::Valve),
+            rotary_default
+        );
+    }
+    s
 }
 
 fn summary_of(scenario: &str, set: &[&str]) -> SimResult<mrarm_core::run::metrics::Summary> {
