@@ -77,7 +77,7 @@ fn assert_same_as_cli(h: &Harness<'_, MrArmApp>, args: &[&str]) {
 
 fn save_shot(h: &mut Harness<'_, MrArmApp>, name: &str) {
     if let Ok(dir) = std::env::var("MRARM_KITTEST_SHOTS") {
-        // for looking at the view: MRARM_KITTEST_SHOTS=/tmp/shots cargo test --test designer_view
+        // for looking at the view: MRARM_KITTEST_SHOTS=/tmp/shots cargo test --test app designer_view::
         let img = h.render().expect("renders");
         let _ = std::fs::create_dir_all(&dir);
         img.save(format!("{dir}/{name}.png"))
