@@ -1,6 +1,6 @@
 //! The output registries (docs/architecture.md; docs/outputs.md): every output column and
-//! summary metric is named in one place. The plants' column tables and
-//! `crates/mrarm-core/src/column_names.rs` spell the columns, `run/summary_metrics.rs` (with the
+//! summary metric is named in one place. `crates/mrarm-core/src/column_names.rs` spells the
+//! columns (the plants' column tables name them through it), `run/summary_metrics.rs` (with the
 //! summary's serde names beside it in `run/metrics.rs`) the metrics; everything else names them
 //! through those constants or reads the tables. The tests here are independent references and
 //! spell the model's names on purpose.
@@ -11,7 +11,6 @@ use std::path::{Path, PathBuf};
 /// Where the names are defined.
 const DEFINED_IN: &[&str] = &[
     "crates/mrarm-core/src/column_names.rs",
-    "crates/mrarm-core/src/plant/",
     "crates/mrarm-core/src/run/summary_metrics.rs",
     "crates/mrarm-core/src/run/metrics.rs",
     // the frequency response's table of outputs names each output's column

@@ -13,6 +13,7 @@ mod sample;
 pub use probe::{Probe, RoadMemo};
 pub use sample::{Column, Sample};
 
+use crate::column_names as col;
 use crate::damper::{Damper, DamperModel};
 use crate::parts::control::Sensors;
 use crate::parts::oscillator::QuarterCarModel;
@@ -263,7 +264,7 @@ impl Plant {
     pub fn dofs(&self, lay: &Layout) -> Vec<(String, usize, usize)> {
         match self {
             Plant::Robot => robot::dofs(lay),
-            Plant::QuarterCar(_) => ["z_s", "z_u"]
+            Plant::QuarterCar(_) => [col::Z_S, col::Z_U]
                 .iter()
                 .enumerate()
                 .map(|(i, n)| (n.to_string(), lay.arm + i, lay.arm + 2 + i))
@@ -277,7 +278,7 @@ impl Plant {
     pub fn road_input(&self, model: &Model, w: f64) -> Vec<(String, Complex<f64>)> {
         match self {
             Plant::Robot => robot::road_input(model, w),
-            Plant::QuarterCar(q) => vec![("z_u".into(), Complex::new(q.k_t / q.m_u, 0.0))],
+            Plant::QuarterCar(q) => vec![(col::Z_U.into(), Complex::new(q.k_t / q.m_u, 0.0))],
         }
     }
 

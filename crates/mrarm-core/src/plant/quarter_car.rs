@@ -137,19 +137,19 @@ pub fn columns() -> Vec<Column> {
         Column::time(),
         Column::new(col::X, "m", "world x of the wheel", |s| s.x_a),
         Column::new(
-            "z_road",
+            col::Z_ROAD,
             "m",
             "road height under the wheel (its envelope)",
             |s| s.z_a,
         ),
         Column::new(
-            "z_s",
+            col::Z_S,
             "m",
             "sprung mass's displacement from static equilibrium",
             |s| s.q[0],
         ),
         Column::new(
-            "z_u",
+            col::Z_U,
             "m",
             "unsprung mass's displacement from static equilibrium",
             |s| s.q[1],
@@ -158,7 +158,7 @@ pub fn columns() -> Vec<Column> {
             s.body_acc
         }),
         Column::new(
-            "R",
+            col::R,
             "N",
             "suspension damper force, > 0 resisting extension",
             |s| s.r[0],

@@ -383,20 +383,20 @@ pub fn columns(stations: usize) -> Vec<Column> {
         Column::time(),
         Column::new(col::X_A, "m", "world x of hinge A", |s| s.x_a),
         Column::new(
-            "z_A",
+            col::Z_A,
             "m",
             "displacement of hinge A from its static height",
             |s| s.z_a,
         ),
         Column::new(col::THETA, "rad", "hull pitch, > 0 nose-up", |s| s.theta),
         Column::new(
-            "q1",
+            col::Q1,
             "rad",
             "deviation of link AB from its nominal angle to the hull",
             |s| s.q[0],
         ),
         Column::new(
-            "q2",
+            col::Q2,
             "rad",
             "deviation of link BC from its nominal angle to AB",
             |s| s.q[1],
@@ -406,67 +406,67 @@ pub fn columns(stations: usize) -> Vec<Column> {
         Column::new(col::C_X, "m", "world x of the gripper C", |s| s.c[0]),
         Column::new(col::C_Z, "m", "world z of the gripper C", |s| s.c[1]),
         Column::new(
-            "dB_x",
+            col::DB_X,
             "m",
             "deviation of B from its nominal place, along the hull",
             |s| s.d_b[0],
         ),
         Column::new(
-            "dB_z",
+            col::DB_Z,
             "m",
             "deviation of B from its nominal place, normal to the hull",
             |s| s.d_b[1],
         ),
         Column::new(
-            "dC_x",
+            col::DC_X,
             "m",
             "deviation of C from its nominal place, along the hull",
             |s| s.d_c[0],
         ),
         Column::new(
-            "dC_z",
+            col::DC_Z,
             "m",
             "deviation of C from its nominal place, normal to the hull",
             |s| s.d_c[1],
         ),
         Column::new(
-            "R1",
+            col::R1,
             "N",
             "force of damper 1, > 0 resisting extension",
             |s| s.r[0],
         ),
         Column::new(
-            "R2",
+            col::R2,
             "N",
             "force of damper 2, > 0 resisting extension",
             |s| s.r[1],
         ),
         Column::new(
-            "R1_axial",
+            col::R1_AXIAL,
             "N",
             "damper 1's force along its lever, R1 cos phi1",
             |s| s.r_axial[0],
         ),
         Column::new(
-            "R1_normal",
+            col::R1_NORMAL,
             "N",
             "damper 1's force across its lever, R1 sin phi1",
             |s| s.r_normal[0],
         ),
         Column::new(
-            "R2_axial",
+            col::R2_AXIAL,
             "N",
             "damper 2's force along its lever, R2 cos phi2",
             |s| s.r_axial[1],
         ),
         Column::new(
-            "R2_normal",
+            col::R2_NORMAL,
             "N",
             "damper 2's force across its lever, R2 sin phi2",
             |s| s.r_normal[1],
         ),
         Column::new(
-            "I1",
+            col::I1,
             "A",
             "effective coil current of damper 1 (after the field's lag)",
             |s| s.i[0],
@@ -497,7 +497,7 @@ pub fn columns(stations: usize) -> Vec<Column> {
             |s| s.energy[1],
         ),
         Column::new(
-            "z_hull",
+            col::Z_HULL,
             "m",
             "hull heave at its centre of gravity (0 with prescribed motion)",
             |s| s.z_hull,
@@ -512,13 +512,13 @@ pub fn dofs(lay: &Layout) -> Vec<(String, usize, usize)> {
     let mut d = Vec::new();
     if lay.wheels > 0 {
         d.push(("z".to_string(), lay.hull, lay.hull_rate));
-        d.push(("theta".to_string(), lay.hull + 1, lay.hull_rate + 1));
+        d.push((col::THETA.to_string(), lay.hull + 1, lay.hull_rate + 1));
         for i in 0..lay.wheels {
             d.push((format!("z_w{}", i + 1), lay.wheel + i, lay.wheel_rate + i));
         }
     }
-    d.push(("q1".to_string(), lay.arm, lay.arm + 2));
-    d.push(("q2".to_string(), lay.arm + 1, lay.arm + 3));
+    d.push((col::Q1.to_string(), lay.arm, lay.arm + 2));
+    d.push((col::Q2.to_string(), lay.arm + 1, lay.arm + 3));
     d
 }
 
